@@ -2,6 +2,7 @@
 # The only module that sees Bullet; no bt* type leaves its public headers.
 add_library(seedtwin_machines STATIC
   belt_motion.cpp
+  height_field.cpp
   loading_box.cpp
   metering_wheel.cpp
   rigid_world.cpp

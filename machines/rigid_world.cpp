@@ -1,5 +1,7 @@
 #include "machines/rigid_world.h"
 
+#include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
+#include <algorithm>
 #include <btBulletDynamicsCommon.h>
 #include <cassert>
 #include <cmath>
@@ -72,6 +74,7 @@ struct RigidWorld::Impl {
   std::vector<bool> seed_active;
   std::vector<std::unique_ptr<btDefaultMotionState>> kinematic_motions;
   std::vector<btRigidBody*> kinematic_bodies;
+  std::vector<std::unique_ptr<std::vector<double>>> height_data; // read in place by Bullet
 
   ~Impl() {
     for (size_t i = 0; i < seeds.size(); ++i)
@@ -118,6 +121,24 @@ void RigidWorld::addStaticPlane(const Eigen::Vector3d& normal, double offset,
   identity.setIdentity();
   impl_->addStatic(std::make_unique<btStaticPlaneShape>(toBullet(normal.normalized()), offset),
                    identity, material);
+}
+
+void RigidWorld::addStaticHeightField(const HeightField& field, const BulletMaterial& material) {
+  auto& heights =
+      impl_->height_data.emplace_back(std::make_unique<std::vector<double>>(field.heights));
+  const auto [lowest, highest] = std::minmax_element(heights->begin(), heights->end());
+  // Bullet's grid: heightStickWidth points along local x, heightStickLength along y, data
+  // row-major in y, unit spacing scaled by the local scaling; the shape's origin is the centre
+  // of its bounding box.
+  auto shape = std::make_unique<btHeightfieldTerrainShape>(
+      field.columns, field.rows, heights->data(), *lowest, *highest, 2, false);
+  shape->setLocalScaling(btVector3(field.spacing, field.spacing, 1.0));
+  btTransform pose;
+  pose.setIdentity();
+  pose.setOrigin(btVector3(field.x0 + 0.5 * (field.columns - 1) * field.spacing,
+                           field.y0 + 0.5 * (field.rows - 1) * field.spacing,
+                           0.5 * (*lowest + *highest)));
+  impl_->addStatic(std::move(shape), pose, material);
 }
 
 void RigidWorld::addStaticBox(const Eigen::Vector3d& half_extents, const Eigen::Vector3d& centre,

@@ -11,6 +11,8 @@
 // values (paper Table 1 for seed-seed); rho = mu_r R (constant-torque model, eq. 12).
 // Units SI.
 
+#include "machines/height_field.h"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <memory>
@@ -91,6 +93,9 @@ public:
   void addStaticBox(const Eigen::Vector3d& half_extents, const Eigen::Vector3d& centre,
                     const Eigen::Quaterniond& orientation, const BulletMaterial& material);
 
+  // A static height field (the rough soil of the rigid-soil fidelity); the world keeps a copy
+  // of the heights, which Bullet reads in place.
+  void addStaticHeightField(const HeightField& field, const BulletMaterial& material);
   // A box moved by the machine, not by contacts (an insert plate being lifted): infinite
   // mass, its velocity taken from the pose change between steps, so seeds feel it move.
   KinematicHandle addKinematicBox(const Eigen::Vector3d& half_extents,

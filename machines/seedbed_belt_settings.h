@@ -21,7 +21,28 @@ struct SeedbedBeltSettings {
   double seed_rolling_friction = 1.0; // 1 (seeds stop within a few mm at 1.5 m/s)
 };
 
+// What the tray's soil is in the twin. `Dem` resolves it as the EEPA bed of 1 mm grains (paper
+// section 3.2; 60-150 CPU s per seed). `Rigid` is the fast fidelity for screening (the
+// diagnosis, validate --quick): the soil surface is a rigid Bullet plane (a height field when
+// the soil_roughness effect is on) carrying the seed-soil restitution, sliding and rolling
+// friction of Table 9, plus a lumped adhesion while touching (twin/rigid_soil.h); no crater,
+// no grain motion (milliseconds per seed).
+enum class SoilModel { Dem, Rigid };
+
+// The rigid soil's contact, standing for what the EEPA bed does to a seed as a whole. Table
+// 9's seed-soil restitution (0.75) and rolling friction are contact parameters of the bed's
+// grains: a rigid plane with them bounces a seed 50 mm and rolls it 400 mm, because the
+// plastic crater that dissipates the impact is missing. These effective values are fitted to
+// the paper's throwing test instead (section 4.1, SN42 from 150 mm on 0 degrees: bounce 1.13
+// mm, roll 5.09 mm; docs/fidelity.md has the fit). Sliding friction and adhesion keep Table 9.
+struct RigidSoilContact {
+  double restitution = 0.092;    // 1
+  double rolling_friction = 0.3; // mu_r of the constant-torque law, 1
+};
+
 struct SoilTraySettings {
+  SoilModel soil_model = SoilModel::Dem;
+  RigidSoilContact rigid;
   double length = 0.5;             // m, along travel
   double width = 0.5;              // m, across travel
   double depth = 0.008;            // m, soil depth

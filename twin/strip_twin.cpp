@@ -1,7 +1,9 @@
 #include "twin/strip_twin.h"
 
+#include "twin/rigid_soil.h"
 #include "twin/seed_body.h"
 
+#include "machines/height_field.h"
 #include "machines/metering_wheel.h"
 #include "machines/rigid_world.h"
 #include "seeds/mass_properties.h"
@@ -65,6 +67,7 @@ public:
             const PatchProvider& patch_provider, const TwinRunOptions& options)
       : layout_(layout), species_(species), options_(options),
         on_soil_(layout.belt.surface == machines::BeltSurface::TrayOnBelt),
+        rigid_soil_(on_soil_ && layout.tray.soil_model == machines::SoilModel::Rigid),
         gravity_(on_soil_ ? machines::trayGravity(layout.tray, layout.effects)
                           : Vector3d(0.0, 0.0, -9.81)),
         belt_(machines::BeltMotion::from(layout.belt.speed, layout.effects.belt_speed_ripple)),
@@ -154,6 +157,10 @@ private:
     const machines::ContactPairCoefficients seed_belt{layout_.belt.seed_restitution,
                                                       layout_.belt.seed_friction,
                                                       layout_.belt.seed_rolling_friction};
+    if (rigid_soil_) {
+      buildRigidSoil(seed_seed, seed_radius);
+      return;
+    }
     materials_ = machines::mapSeedAndSurface(seed_seed, seed_belt, seed_radius);
     if (!on_soil_) {
       world_.addStaticPlane({0, 0, 1}, 0.0, materials_.surface);
@@ -173,6 +180,50 @@ private:
     soil::SoilBedOptions probe_options;
     probe_options.threads = 1;
     dem_step_ = soil::SoilBed(layout_.soil, soil::BedDomain{}, probe_options).timeStep();
+  }
+
+  // The fast fidelity (twin/rigid_soil.h): the soil surface as a rigid plane, or a height
+  // field sampled from the soil_roughness relief, with the seed-soil pair's coefficients.
+  void buildRigidSoil(const machines::ContactPairCoefficients& seed_seed, double seed_radius) {
+    const machines::RigidSoilContact& rigid = layout_.tray.rigid;
+    const machines::RollingResistanceEffect& rolling = layout_.effects.rolling_resistance;
+    const machines::ContactPairCoefficients seed_soil{
+        rigid.restitution, species_.seed_soil.sliding_friction,
+        rigid.rolling_friction * (rolling.enabled ? rolling.multiplier : 1.0)};
+    materials_ = machines::mapSeedAndSurface(seed_seed, seed_soil, seed_radius);
+    dem_step_ = layout_.run.flight_step;
+    pull_off_force_ = rigidSoilPullOff(species_.seed_soil.surface_energy, seed_radius,
+                                       layout_.soil.particle_diameter);
+    const machines::SoilRoughnessEffect& roughness = layout_.effects.soil_roughness;
+    if (!roughness.enabled || roughness.amplitude <= 0.0) {
+      world_.addStaticPlane({0, 0, 1}, 0.0, materials_.surface);
+      return;
+    }
+    const machines::RandomSurface relief(roughness.amplitude, roughness.correlation_length,
+                                         options_.seed ^ 0x5eed50115eedULL);
+    // Four grid points per correlation length resolve the relief's bumps.
+    const double spacing = 0.25 * roughness.correlation_length;
+    relief_field_ =
+        machines::sampleHeightField(relief, 0.0, layout_.tray.length, -0.5 * layout_.tray.width,
+                                    0.5 * layout_.tray.width, spacing);
+    world_.addStaticHeightField(*relief_field_, materials_.surface);
+  }
+
+  // Height of the surface the seeds land on, at (x, y) of the tray frame.
+  double surfaceHeight(double x, double y) const {
+    return relief_field_ ? relief_field_->height(x, y) : 0.0;
+  }
+
+  // Smallest distance between the seed's spheres and the surface below them, m.
+  double surfaceGap(const SeedBody& body, const machines::RigidBodyState& state) const {
+    if (!relief_field_)
+      return lowestPoint(body, state);
+    double gap = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < body.shape.centres.size(); ++i) {
+      const Vector3d centre = state.position + state.orientation * body.shape.centres[i];
+      gap = std::min(gap, centre.z() - body.shape.radii[i] - surfaceHeight(centre.x(), centre.y()));
+    }
+    return gap;
   }
 
   // --- phase 1: machine kinematics ----------------------------------------------------------
@@ -214,6 +265,9 @@ private:
         force += -0.5 * kAirDensity * effects.air_drag.drag_coefficient * frontal_area *
                  relative.norm() * relative;
       }
+      if (rigid_soil_ && pull_off_force_ > 0.0 &&
+          surfaceGap(seed.body, world_.state(seed.handle)) < kRigidSoilTouchGap)
+        force.z() -= pull_off_force_;
       world_.applyWrench(seed.handle, force, torque);
     }
   }
@@ -359,7 +413,7 @@ private:
         continue;
       const machines::RigidBodyState state = world_.state(seed.handle);
       checkHealth(seed, state, context);
-      if (!tray_ && !seed.outcome.impacted && lowestPoint(seed.body, state) < 5e-5)
+      if (!tray_ && !seed.outcome.impacted && surfaceGap(seed.body, state) < 5e-5)
         markImpact(seed, state);
       if (!seed.outcome.impacted)
         continue;
@@ -433,11 +487,14 @@ private:
   SeedSpecies species_;
   TwinRunOptions options_;
   bool on_soil_;
+  bool rigid_soil_;
   Vector3d gravity_;
   machines::BeltMotion belt_;
   machines::RigidWorld world_;
   machines::SurfacePairMapping materials_;
   std::optional<machines::SoilTray> tray_;
+  std::optional<machines::HeightField> relief_field_; // rigid soil with roughness
+  double pull_off_force_ = 0.0;                       // N, rigid soil's adhesion
   double dem_step_ = 0.0;
   double current_time_ = 0.0;
   std::size_t last_active_ = 0;

@@ -1,5 +1,6 @@
 add_executable(twin_tests
   strip_twin_belt_test.cpp
+  rigid_soil_test.cpp
   throwing_experiment_test.cpp
   analysis/angle_of_repose_test.cpp
   sweep/grid_file_test.cpp
@@ -32,6 +33,7 @@ add_executable(twin_tests
 target_link_libraries(twin_tests PRIVATE seedtwin::twin GTest::gtest_main GTest::gmock seedtwin_warnings PkgConfig::CAIRO)
 target_compile_definitions(twin_tests PRIVATE
   SEEDTWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SEEDTWIN_BINARY_DIR="${PROJECT_BINARY_DIR}"
   SEEDTWIN_EXECUTABLE="$<TARGET_FILE:seedtwin>")
 add_dependencies(twin_tests seedtwin)
 # LSAN_OPTIONS reaches the tests and the seedtwin processes they start; it matters only in the

@@ -43,19 +43,26 @@ inline PlannedSeed droppedSeed(double x, double y, double height,
   return seed;
 }
 
-// SN42 dropped 150 mm onto the tray (landing flat, impact along T) with `horizontal_speed`
-// along x, on 2 x 2 patch windows (32 mm) so each run takes seconds.
+// SN42 (or the layout's variety) dropped from `height` onto the tray at x = 250 mm, landing
+// flat (impact along T), with `horizontal_speed` along x.
+inline StripRunResult dropSeed(const std::vector<std::string>& overrides, double height,
+                               double horizontal_speed, const PatchProvider& patches,
+                               int threads) {
+  const StripExperiment experiment = benchExperiment(overrides);
+  std::mt19937_64 random(5);
+  PlannedSeed seed = droppedSeed(
+      0.25, 0.0, height, seeds::impactOrientation(seeds::ImpactOrientation::Horizontal, random));
+  seed.release.velocity.x() = horizontal_speed;
+  return runTwin(experiment.layout.bound.settings, experiment.species(), {seed}, patches,
+                 {.threads = threads, .seed = 5, .progress = {}});
+}
+
+// dropSeed from 150 mm on 2 x 2 patch windows (32 mm) of the DEM bed, so each run takes seconds.
 inline StripRunResult dropOneSeed(const std::vector<std::string>& overrides,
                                   double horizontal_speed, int threads) {
   std::vector<std::string> all{"run.time_limit_s=1.5", "tray.window_tiles=2"};
   all.insert(all.end(), overrides.begin(), overrides.end());
-  const StripExperiment experiment = benchExperiment(all);
-  std::mt19937_64 random(5);
-  PlannedSeed seed = droppedSeed(
-      0.25, 0.0, 0.15, seeds::impactOrientation(seeds::ImpactOrientation::Horizontal, random));
-  seed.release.velocity.x() = horizontal_speed;
-  return runTwin(experiment.layout.bound.settings, experiment.species(), {seed}, testPatches(),
-                 {.threads = threads, .seed = 5, .progress = {}});
+  return dropSeed(all, 0.15, horizontal_speed, testPatches(), threads);
 }
 
 } // namespace seedtwin::testing

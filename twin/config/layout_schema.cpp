@@ -47,6 +47,7 @@ void describeMachineKeys(SectionBuilder<Layout, Layout>& root) {
   using machines::MeteringWheelSettings;
   using machines::ReleaseDirection;
   using machines::SeedbedBeltSettings;
+  using machines::SoilModel;
   using machines::SoilTraySettings;
   using machines::WheelMode;
 
@@ -86,7 +87,11 @@ void describeMachineKeys(SectionBuilder<Layout, Layout>& root) {
               "Seed-belt sliding friction coefficient.")
       .number("seed_rolling_friction", &SeedbedBeltSettings::seed_rolling_friction, units::none,
               atLeast(0), "Seed-belt rolling friction coefficient.");
-  root.section("tray", &Layout::tray, "The soil tray (paper: 500 x 500 x 8 mm).")
+  auto tray = root.section("tray", &Layout::tray, "The soil tray (paper: 500 x 500 x 8 mm).");
+  tray.choice("soil_model", &SoilTraySettings::soil_model,
+              {{"dem", SoilModel::Dem}, {"rigid", SoilModel::Rigid}},
+              "The soil as the EEPA DEM bed, or the fast rigid plane with Table 9's seed-soil "
+              "coefficients (screening fidelity).")
       .number("length_mm", &SoilTraySettings::length, units::millimetre, greaterThan(0),
               "Tray length along travel.")
       .number("width_mm", &SoilTraySettings::width, units::millimetre, greaterThan(0),
@@ -101,6 +106,13 @@ void describeMachineKeys(SectionBuilder<Layout, Layout>& root) {
               "Side of the settled periodic soil patch the tray is tiled with.")
       .integer("window_tiles", &SoilTraySettings::window_tiles, closed(1, 16),
                "A seed near the soil gets a window of this many patches per side.");
+  tray.section("rigid", &SoilTraySettings::rigid,
+               "The rigid soil's effective contact (tray.soil_model: rigid), fitted to the "
+               "paper's throwing test.")
+      .number("restitution", &machines::RigidSoilContact::restitution, units::none,
+              openClosed(0, 1), "Seed-soil restitution of the rigid surface.")
+      .number("rolling_friction", &machines::RigidSoilContact::rolling_friction, units::none,
+              atLeast(0), "Seed-soil rolling friction of the rigid surface.");
 }
 
 void describeSoilKeys(SectionBuilder<Layout, Layout>& root) {
