@@ -48,6 +48,7 @@ add_library(seedtwin_twin STATIC
   config/suggest.cpp
   config/units.cpp
   config/variety_schema.cpp
+  diagnose/measured_data.cpp
   doe/analysis.cpp
   doe/anova.cpp
   doe/calibration.cpp

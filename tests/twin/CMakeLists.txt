@@ -14,6 +14,7 @@ add_executable(twin_tests
   config/suggest_test.cpp
   config/configuration_docs_test.cpp
   config/variety_config_test.cpp
+  diagnose/measured_data_test.cpp
   progress_test.cpp
   cli_test.cpp
   seeds_command_test.cpp
