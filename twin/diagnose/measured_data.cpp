@@ -19,13 +19,11 @@ namespace seedtwin::diagnose {
 namespace {
 
 // ---------------------------------------------------------------------------------------------
-// The three formats: every column with its type, unit, admissible range and advice.
-
-enum class CellType { Text, Count, Number };
+// The three formats: every column with its unit, admissible range and advice. Which cells are
+// text, whole numbers or values is said by the row readers below.
 
 struct ColumnSpec {
   std::string name;
-  CellType type = CellType::Number;
   config::Unit unit = config::units::none;
   config::Interval range = config::any();
   std::string advice;                 // what the value is, said when it is out of range
@@ -59,12 +57,11 @@ struct FormatSpec {
 };
 
 ColumnSpec varietyColumn() {
-  return {
-      .name = "variety", .type = CellType::Text, .advice = "give the variety's name, e.g. SN42"};
+  return {.name = "variety", .advice = "give the variety's name, e.g. SN42"};
 }
 
 ColumnSpec countColumn(const std::string& name) {
-  return {.name = name, .type = CellType::Count, .advice = "number them 0, 1, 2, ..."};
+  return {.name = name, .advice = "number them 0, 1, 2, ..."};
 }
 
 ColumnSpec lengthColumn(const std::string& name, config::Interval range, std::string advice) {
@@ -120,7 +117,6 @@ const std::vector<FormatSpec>& formats() {
           .range = config::closedOpen(0.0, 90.0),
           .advice = "the soil plane's inclination is measured from the horizontal"},
          {.name = "orientation",
-          .type = CellType::Text,
           .advice = "the axis of the seed that meets the soil, paper Figure 13",
           .allowed = orientationNames()},
          countColumn("replicate"),
@@ -203,6 +199,10 @@ CsvTable splitTable(const std::string& text) {
   std::istringstream stream(text);
   std::string line;
   for (int line_number = 1; std::getline(stream, line); ++line_number) {
+    // Spreadsheets often save CSV with a UTF-8 byte order mark before the first column name.
+    constexpr std::string_view byte_order_mark = "\xEF\xBB\xBF";
+    if (line_number == 1 && line.starts_with(byte_order_mark))
+      line.erase(0, byte_order_mark.size());
     const std::string content = trimmed(line);
     if (content.empty() || content.front() == '#')
       continue;

@@ -147,6 +147,11 @@ TEST(MeasuredData, ColumnsMayComeInAnyOrder) {
       2);
 }
 
+TEST(MeasuredData, SpreadsheetByteOrderMarkIsNotPartOfTheFirstColumn) {
+  const MeasuredData data = parseMeasuredData("\xEF\xBB\xBF" + kPiling, "piles.csv");
+  EXPECT_EQ(data.piles[0].variety, "SN42");
+}
+
 TEST(MeasuredData, MissingFileIsNamed) {
   try {
     readMeasuredData("/nonexistent/seedtwin/measured.csv");
