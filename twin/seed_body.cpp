@@ -1,6 +1,5 @@
 #include "twin/seed_body.h"
 
-#include "seeds/mass_properties.h"
 #include "seeds/sphere_body.h"
 
 #include <cmath>
@@ -10,7 +9,17 @@ namespace seedtwin {
 
 SeedBody makeSeedBody(const seeds::SeedModel& mean_model, double scale, double density) {
   const seeds::SphereBody spheres = seeds::scaled(mean_model.spheres, scale);
-  const seeds::MassProperties mass = seeds::massProperties(spheres, density);
+  // A body scaled by s about the origin has s^3 the volume, its centre of mass at s times the
+  // distance and s^5 the moments of inertia (for the same density), along the same principal
+  // axes: the mean model's integrated properties scale exactly, with no second integration.
+  const seeds::MassProperties& mean = mean_model.mass;
+  const double density_ratio = density * mean.volume / mean.mass;
+  seeds::MassProperties mass = mean;
+  mass.volume = mean.volume * scale * scale * scale;
+  mass.mass = density * mass.volume;
+  mass.centre_of_mass = mean.centre_of_mass * scale;
+  mass.inertia = mean.inertia * (density_ratio * std::pow(scale, 5));
+  mass.principal_moments = mean.principal_moments * (density_ratio * std::pow(scale, 5));
   SeedBody body;
   const Eigen::Matrix3d axes = mass.principal_axes; // columns: principal axes in body frame
   for (size_t i = 0; i < spheres.size(); ++i) {
