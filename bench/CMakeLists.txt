@@ -22,3 +22,8 @@ endif()
 add_custom_target(bench_sweep
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep.sh $<TARGET_FILE:seedtwin> ${bench_sweep_mpirun}
   DEPENDS seedtwin USES_TERMINAL VERBATIM)
+
+# The diagnosis's confusion study: identification rate per effect of the catalog (minutes per
+# effect on 2 cores; figures in docs/diagnosis.md).
+add_executable(diagnose_confusion diagnose_confusion.cpp)
+target_link_libraries(diagnose_confusion PRIVATE seedtwin::twin CLI11::CLI11 seedtwin_warnings)

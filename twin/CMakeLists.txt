@@ -48,7 +48,12 @@ add_library(seedtwin_twin STATIC
   config/suggest.cpp
   config/units.cpp
   config/variety_schema.cpp
+  diagnose/diagnosis.cpp
+  diagnose/diagnosis_report.cpp
+  diagnose/diagnosis_problem.cpp
+  diagnose/effect_catalog.cpp
   diagnose/measured_data.cpp
+  diagnose/synthetic_data.cpp
   doe/analysis.cpp
   doe/anova.cpp
   doe/calibration.cpp
@@ -100,6 +105,7 @@ set_source_files_properties(sweep/mpi_sweep.cpp PROPERTIES
 
 add_executable(seedtwin
   cli/calibrate_command.cpp
+  cli/diagnose_command.cpp
   cli/doe_command.cpp
   cli/layout_commands.cpp
   cli/main.cpp

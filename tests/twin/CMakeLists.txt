@@ -15,6 +15,8 @@ add_executable(twin_tests
   config/suggest_test.cpp
   config/configuration_docs_test.cpp
   config/variety_config_test.cpp
+  diagnose/diagnose_command_test.cpp
+  diagnose/diagnosis_test.cpp
   diagnose/measured_data_test.cpp
   progress_test.cpp
   cli_test.cpp
@@ -54,6 +56,12 @@ if(SEEDTWIN_WITH_MPI AND MPIEXEC_EXECUTABLE)
   add_dependencies(twin_mpi_tests seedtwin)
   gtest_discover_tests(twin_mpi_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 300)
 endif()
+
+# The diagnosis on the twin: effects hidden in twin-made data must be found (about a minute
+# per diagnosis on 2 cores at the screening fidelity), label `slow`.
+add_executable(twin_diagnose_tests diagnose/strip_diagnosis_test.cpp)
+target_link_libraries(twin_diagnose_tests PRIVATE seedtwin::twin GTest::gtest_main seedtwin_warnings)
+gtest_discover_tests(twin_diagnose_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 900)
 
 # The twin's acceptance tests on the EEPA soil bed. The straight-down drop (about 25 s) runs
 # in CI with label `slow`; the fully dynamic comparison bed and the 1-vs-2 thread soil rerun

@@ -3,6 +3,7 @@
 #include "soil/bed/soil_bed.h"
 #include "twin/cli/commands.h"
 #include "twin/config/config_error.h"
+#include "twin/diagnose/measured_data.h"
 #include "twin/version.h"
 
 #include <fmt/format.h>
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
   addSeedsCommand(app, action);
   addDoeCommand(app, action);
   addCalibrateCommand(app, action);
+  addDiagnoseCommand(app, action);
 
   try {
     app.parse(argc, argv);
@@ -63,6 +65,12 @@ int main(int argc, char** argv) {
     for (const auto& issue : error.issues())
       std::cerr << issue.describe() << "\n";
     std::cerr << fmt::format("{} problem(s) in the configuration; nothing was run.\n",
+                             error.issues().size());
+    return kExitBadInput;
+  } catch (const seedtwin::diagnose::MeasuredDataError& error) {
+    for (const auto& issue : error.issues())
+      std::cerr << issue.describe() << "\n";
+    std::cerr << fmt::format("{} problem(s) in the measured data; nothing was run.\n",
                              error.issues().size());
     return kExitBadInput;
   } catch (const seedtwin::soil::SoilBedHealthError& error) {

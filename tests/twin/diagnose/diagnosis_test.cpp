@@ -1,0 +1,153 @@
+// Claims of the diagnosis engine (twin/diagnose/diagnosis.h), on a simulator with closed-form
+// physics so every number can be checked: the two-sample comparison is Student's t with the
+// pooled variance; an effect hidden in the data is named, its parameter recovered inside the
+// reported 95 % interval, and it improves the held-out conditions; data from the baseline
+// names nothing; two effects that move the data identically are not told apart.
+
+#include "twin/diagnose/diagnosis.h"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <random>
+
+namespace seedtwin::diagnose {
+namespace {
+
+TEST(CompareReplicates, IsTheTwoSampleTTestWithPooledVariance) {
+  const Comparison comparison = compareReplicates({1, 2, 3}, 1, {2, 3, 4, 5}, 0.0, 0.05);
+  // s^2 = (2 x 1 + 3 x 5/3) / 5 = 1.4; se = sqrt(1.4 (1/3 + 1/4)); t = (2 - 3.5) / se.
+  const double t = -1.5 / std::sqrt(1.4 * (1.0 / 3.0 + 0.25));
+  EXPECT_NEAR(comparison.z, t, 1e-12);
+  EXPECT_NEAR(comparison.p, 0.1578, 5e-4); // t = -1.660, 5 dof (tables)
+  EXPECT_FALSE(comparison.exceeds_noise);
+  // A mean of 5 replicates in one row borrows the simulated spread: se = s_y sqrt(1/5 + 1/4).
+  const Comparison mean_row = compareReplicates({10.0}, 5, {2, 3, 4, 5}, 0.0, 0.05);
+  EXPECT_NEAR(mean_row.z, (10.0 - 3.5) / (std::sqrt(5.0 / 3.0) * std::sqrt(0.2 + 0.25)), 1e-12);
+  EXPECT_TRUE(mean_row.exceeds_noise);
+}
+
+// Two observables at three speeds. Effects: "shift" adds p x speed to observable 0, "spread"
+// adds p to observable 1, "twin_a" and "twin_b" both add p to observable 1 (indistinguishable).
+// Replicate noise SD 0.1 on both.
+struct FakeBench {
+  std::vector<double> speeds{0.5, 1.0, 1.5};
+  std::vector<double> truth(double speed, double shift, double spread) const {
+    return {1.0 + 0.2 * speed + shift * speed, 0.5 + spread};
+  }
+  std::vector<double> replicate(double speed, double shift, double spread,
+                                std::uint64_t seed) const {
+    std::mt19937_64 random(seed);
+    std::normal_distribution<double> noise(0.0, 0.1);
+    std::vector<double> values = truth(speed, shift, spread);
+    for (double& value : values)
+      value += noise(random);
+    return values;
+  }
+  std::vector<Condition> measure(double shift, double spread) const {
+    std::vector<Condition> conditions;
+    for (std::size_t s = 0; s < speeds.size(); ++s) {
+      Condition condition;
+      condition.label = fmt::format("{:.1f} m/s", speeds[s]);
+      condition.factors = {{"speed", speeds[s]}};
+      condition.holdout_group = condition.label;
+      for (int r = 0; r < 4; ++r)
+        condition.measured.push_back(replicate(speeds[s], shift, spread, 9000 + s * 10 + r));
+      conditions.push_back(condition);
+    }
+    return conditions;
+  }
+  ReplicateSimulator simulator() const {
+    return [this](std::size_t c, const std::vector<std::string>& overrides, std::uint64_t seed) {
+      double shift = 0.0;
+      double spread = 0.0;
+      for (const std::string& o : overrides) {
+        const double value = std::stod(o.substr(o.find('=') + 1));
+        if (o.starts_with("effects.shift."))
+          shift = value;
+        else
+          spread = value;
+      }
+      return replicate(speeds[c], shift, spread, seed);
+    };
+  }
+};
+
+Candidate fakeCandidate(const std::string& effect, double low, double high) {
+  return {.effect = effect,
+          .parameter = "parameter",
+          .key = fmt::format("effects.{}.parameter", effect),
+          .unit = "1",
+          .baseline = 0.0,
+          .low = low,
+          .high = high,
+          .discrete = false,
+          .fixed_overrides = {}};
+}
+
+std::vector<Observable> fakeObservables() {
+  return {{"level", "1", 1.0, 0.0}, {"spread", "1", 1.0, 0.0}};
+}
+
+DiagnosisSettings fakeSettings() {
+  DiagnosisSettings settings;
+  settings.simulated_replicates = 6;
+  settings.grid_values = 9;
+  settings.seed = 3;
+  return settings;
+}
+
+TEST(Diagnose, NamesTheHiddenEffectAndRecoversItsParameter) {
+  const FakeBench bench;
+  const Diagnosis diagnosis = diagnose(
+      fakeObservables(), bench.measure(0.3, 0.0), bench.simulator(),
+      {fakeCandidate("shift", -1.0, 1.0), fakeCandidate("spread", 0.0, 1.0)}, fakeSettings());
+  ASSERT_TRUE(diagnosis.named.has_value()) << diagnosis.verdict;
+  const CandidateResult& named = diagnosis.candidates[*diagnosis.named];
+  EXPECT_EQ(named.candidate.effect, "shift");
+  EXPECT_LE(named.interval_low, 0.3);
+  EXPECT_GE(named.interval_high, 0.3);
+  EXPECT_LT(named.interval_high - named.interval_low, 0.2); // informative, not the whole range
+  EXPECT_NEAR(named.value, 0.3, 0.05);
+  // Held out: the level's error shrinks from ~0.3 x speed to the noise.
+  EXPECT_LT(named.heldout_error[0], 0.5 * diagnosis.baseline_heldout_error[0]);
+  EXPECT_LT(named.heldout_chi2, diagnosis.baseline_heldout_chi2);
+  EXPECT_GE(diagnosis.candidates[0].score - diagnosis.candidates[1].score, 6.0);
+}
+
+TEST(Diagnose, BaselineDataNamesNoEffect) {
+  const FakeBench bench;
+  const Diagnosis diagnosis = diagnose(
+      fakeObservables(), bench.measure(0.0, 0.0), bench.simulator(),
+      {fakeCandidate("shift", -1.0, 1.0), fakeCandidate("spread", 0.0, 1.0)}, fakeSettings());
+  EXPECT_FALSE(diagnosis.named.has_value());
+  EXPECT_NE(diagnosis.verdict.find("No effect found"), std::string::npos) << diagnosis.verdict;
+}
+
+TEST(Diagnose, IndistinguishableEffectsAreNotToldApart) {
+  const FakeBench bench;
+  const Diagnosis diagnosis = diagnose(
+      fakeObservables(), bench.measure(0.0, 0.4), bench.simulator(),
+      {fakeCandidate("twin_a", 0.0, 1.0), fakeCandidate("twin_b", 0.0, 1.0)}, fakeSettings());
+  EXPECT_FALSE(diagnosis.named.has_value());
+  EXPECT_NE(diagnosis.verdict.find("twin_a"), std::string::npos) << diagnosis.verdict;
+  EXPECT_NE(diagnosis.verdict.find("twin_b"), std::string::npos) << diagnosis.verdict;
+  EXPECT_GT(diagnosis.candidates[0].score, 10.0); // both explain the data well
+}
+
+TEST(Diagnose, SameSeedSameResultAtAnyThreadCount) {
+  const FakeBench bench;
+  DiagnosisSettings one = fakeSettings();
+  DiagnosisSettings two = fakeSettings();
+  two.threads = 2;
+  const std::vector<Candidate> candidates{fakeCandidate("shift", -1.0, 1.0)};
+  const Diagnosis a =
+      diagnose(fakeObservables(), bench.measure(0.3, 0.0), bench.simulator(), candidates, one);
+  const Diagnosis b =
+      diagnose(fakeObservables(), bench.measure(0.3, 0.0), bench.simulator(), candidates, two);
+  EXPECT_EQ(a.candidates[0].value, b.candidates[0].value);
+  EXPECT_EQ(a.baseline_chi2, b.baseline_chi2);
+}
+
+} // namespace
+} // namespace seedtwin::diagnose

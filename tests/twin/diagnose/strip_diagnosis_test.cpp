@@ -1,0 +1,94 @@
+// Claims of `seedtwin diagnose` on the twin itself (issue "Diagnose", tests hide an effect):
+// strip data made by the twin with one effect of the catalog switched on at a value drawn
+// (seeded) from its physical range, plus the camera's 0.5 mm position error, diagnosed
+// against the baseline model over the whole catalog: the hidden effect is named, its value
+// lies inside the reported 95 % interval, and the held-out error shrinks. Data from the
+// baseline itself names no effect. Screening fidelity (rigid soil, configs/diagnosis_strip.yaml)
+// and a reduced design (3 belt speeds x 3 replicates x 20 seeds) keep each diagnosis near a
+// minute; the confusion study over all ten effects is bench/diagnose_confusion.
+
+#include "twin/diagnose/diagnosis_problem.h"
+#include "twin/diagnose/effect_catalog.h"
+#include "twin/diagnose/measured_data.h"
+#include "twin/diagnose/synthetic_data.h"
+
+#include <algorithm>
+#include <gtest/gtest.h>
+
+namespace seedtwin::diagnose {
+namespace {
+
+struct Trial {
+  HiddenEffect hidden;
+  Diagnosis diagnosis;
+};
+
+Trial diagnoseHidden(const std::string& effect, std::uint64_t seed) {
+  Trial trial;
+  std::vector<Candidate> catalog = stripCandidates();
+  SyntheticStripSettings synthetic;
+  synthetic.belt_speeds = {0.5, 1.0, 1.5};
+  synthetic.replicates = 3;
+  synthetic.overrides = {"seeds.max_count=20"};
+  synthetic.seed = seed;
+  if (!effect.empty()) {
+    const auto candidate = std::find_if(catalog.begin(), catalog.end(),
+                                        [&](const Candidate& c) { return c.effect == effect; });
+    std::mt19937_64 random(seed);
+    trial.hidden = drawHiddenEffect(*candidate, random);
+    synthetic.overrides.insert(synthetic.overrides.end(), trial.hidden.overrides.begin(),
+                               trial.hidden.overrides.end());
+    std::cout << "hidden " << effect << " = " << trial.hidden.value << " (seed " << seed << ")\n";
+  }
+  const MeasuredData data = parseMeasuredData(syntheticStripCsv(synthetic), "synthetic.csv");
+  ProblemSettings problem_settings;
+  problem_settings.layout_path = synthetic.layout_path;
+  problem_settings.layout_overrides = {"seeds.max_count=20"};
+  const DiagnosisProblem problem = stripProblem(data, problem_settings);
+  DiagnosisSettings settings;
+  settings.simulated_replicates = 3;
+  settings.grid_values = 5;
+  settings.refine_values = 4;
+  settings.refine_candidates = 2;
+  settings.threads = 2;
+  settings.seed = seed + 101;
+  trial.diagnosis = diagnose(problem.observables, problem.conditions, problem.simulate,
+                             problem.candidates, settings);
+  std::cout << trial.diagnosis.verdict << "\n";
+  return trial;
+}
+
+void expectNamed(const Trial& trial, const std::string& effect) {
+  const Diagnosis& diagnosis = trial.diagnosis;
+  ASSERT_TRUE(diagnosis.named.has_value()) << diagnosis.verdict;
+  const CandidateResult& named = diagnosis.candidates[*diagnosis.named];
+  EXPECT_EQ(named.candidate.effect, effect);
+  EXPECT_LE(named.interval_low, trial.hidden.value);
+  EXPECT_GE(named.interval_high, trial.hidden.value);
+  EXPECT_LT(named.heldout_chi2, diagnosis.baseline_heldout_chi2);
+  // The held-out error shrinks on at least one observable and the sum over observables falls.
+  double baseline_total = 0.0;
+  double named_total = 0.0;
+  for (std::size_t k = 0; k < diagnosis.observables.size(); ++k) {
+    baseline_total += diagnosis.baseline_heldout_error[k];
+    named_total += named.heldout_error[k];
+  }
+  EXPECT_LT(named_total, baseline_total);
+}
+
+TEST(StripDiagnosis, FindsAHiddenLateralReleaseVelocity) {
+  expectNamed(diagnoseHidden("lateral_release_velocity", 11), "lateral_release_velocity");
+}
+
+TEST(StripDiagnosis, FindsAHiddenTrayCrossSlope) {
+  expectNamed(diagnoseHidden("tray_cross_slope", 12), "tray_cross_slope");
+}
+
+TEST(StripDiagnosis, BaselineDataNamesNoEffect) {
+  const Trial trial = diagnoseHidden("", 13);
+  EXPECT_FALSE(trial.diagnosis.named.has_value()) << trial.diagnosis.verdict;
+  EXPECT_LT(trial.diagnosis.candidates.at(0).score, 10.0);
+}
+
+} // namespace
+} // namespace seedtwin::diagnose
