@@ -10,6 +10,7 @@ set(SEEDTWIN_BUILT_IN_CONFIGS
   configs/seeds/JD17.yaml
   configs/seeds/SN42.yaml
   configs/seeds/ZD39.yaml
+  configs/paper/paper_values.yaml
 )
 set(built_in_configs_cpp ${CMAKE_CURRENT_BINARY_DIR}/built_in_configs.cpp)
 list(TRANSFORM SEEDTWIN_BUILT_IN_CONFIGS PREPEND ${PROJECT_SOURCE_DIR}/ OUTPUT_VARIABLE built_in_config_paths)
@@ -78,6 +79,10 @@ add_library(seedtwin_twin STATIC
   sweep/grid_file.cpp
   sweep/local_sweep.cpp
   sweep/mpi_sweep.cpp
+  validation/paper_values.cpp
+  validation/validation.cpp
+  validation/validation_report.cpp
+  validation/validation_runs.cpp
   ${built_in_configs_cpp}
   ${version_info_cpp}
 )
@@ -109,5 +114,6 @@ add_executable(seedtwin
   cli/run_piling.cpp
   cli/sweep_command.cpp
   cli/seeds_command.cpp
+  cli/validate_command.cpp
 )
 target_link_libraries(seedtwin PRIVATE seedtwin::twin seedtwin_warnings)

@@ -30,6 +30,9 @@ add_executable(twin_tests
   doe/response_table_test.cpp
   doe/robustness_test.cpp
   plots/doe_charts_test.cpp
+  validation/paper_values_test.cpp
+  validation/validation_report_test.cpp
+  validation/validation_test.cpp
 )
 target_link_libraries(twin_tests PRIVATE seedtwin::twin GTest::gtest_main GTest::gmock seedtwin_warnings PkgConfig::CAIRO)
 target_compile_definitions(twin_tests PRIVATE
@@ -76,3 +79,12 @@ add_test(NAME twin_soil_patch_setup
   COMMAND seedtwin -q run --set seeds.max_count=1 --set seeds.variety=SN42 --set run.time_limit_s=0.01
           --cache ${PROJECT_BINARY_DIR}/test-soil-cache --out ${PROJECT_BINARY_DIR}/test-soil-patch-out)
 set_tests_properties(twin_soil_patch_setup PROPERTIES FIXTURES_SETUP twin_soil_patch LABELS slow TIMEOUT 900)
+
+# `seedtwin validate --quick` end to end (the twin on rigid soil, about a minute): label slow.
+add_executable(twin_validate_tests validation/validate_command_test.cpp)
+target_link_libraries(twin_validate_tests PRIVATE GTest::gtest_main GTest::gmock yaml-cpp seedtwin_warnings)
+target_compile_definitions(twin_validate_tests PRIVATE
+  SEEDTWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SEEDTWIN_EXECUTABLE="$<TARGET_FILE:seedtwin>")
+add_dependencies(twin_validate_tests seedtwin)
+gtest_discover_tests(twin_validate_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 600)

@@ -18,5 +18,6 @@ void addConfigDocsCommand(CLI::App& app, CommandAction& action);
 void addSeedsCommand(CLI::App& app, CommandAction& action);
 void addDoeCommand(CLI::App& app, CommandAction& action);
 void addCalibrateCommand(CLI::App& app, CommandAction& action);
+void addValidateCommand(CLI::App& app, CommandAction& action);
 
 } // namespace seedtwin::cli

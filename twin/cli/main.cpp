@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   addSeedsCommand(app, action);
   addDoeCommand(app, action);
   addCalibrateCommand(app, action);
+  addValidateCommand(app, action);
 
   try {
     app.parse(argc, argv);
