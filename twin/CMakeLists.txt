@@ -49,6 +49,7 @@ add_library(seedtwin_twin STATIC
   config/suggest.cpp
   config/units.cpp
   config/variety_schema.cpp
+  config/yaml_document.cpp
   diagnose/measured_data.cpp
   doe/analysis.cpp
   doe/anova.cpp

@@ -2,6 +2,7 @@
 
 #include "twin/config/config_error.h"
 #include "twin/config/suggest.h"
+#include "twin/config/yaml_document.h"
 
 #include <algorithm>
 #include <fmt/format.h>
@@ -29,12 +30,7 @@ public:
   explicit GridFileReader(std::string name) : name_(std::move(name)) {}
 
   GridFile read(const std::string& text) {
-    YAML::Node document;
-    try {
-      document = YAML::Load(text);
-    } catch (const YAML::ParserException& error) {
-      fail(error.mark, "YAML syntax error: " + error.msg);
-    }
+    const YAML::Node document = config::loadYamlDocument(text, name_);
     if (!document.IsMap())
       fail({}, "a grid file is a YAML map with 'runs:' (a list of runs, each a map of key "
                "paths to values) and an optional 'replicates:'");
@@ -64,10 +60,7 @@ public:
 
 private:
   [[noreturn]] void fail(const YAML::Mark& mark, const std::string& message) const {
-    // yaml-cpp marks are 0-based; editors count from 1. A null mark points at the file start.
-    const int line = mark.is_null() ? 1 : mark.line + 1;
-    const int column = mark.is_null() ? 1 : mark.column + 1;
-    failAt({name_, line, column}, message);
+    config::failAtMark(name_, mark, message);
   }
 
   config::SourceLocation at(const YAML::Mark& mark) const {

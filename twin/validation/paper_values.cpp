@@ -3,6 +3,7 @@
 #include "twin/config/config_error.h"
 #include "twin/config/config_files.h"
 #include "twin/config/suggest.h"
+#include "twin/config/yaml_document.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -44,12 +45,7 @@ public:
   explicit PaperValuesReader(std::string name) : name_(std::move(name)) {}
 
   PaperValues read(const std::string& text) {
-    YAML::Node document;
-    try {
-      document = YAML::Load(text);
-    } catch (const YAML::ParserException& error) {
-      fail(error.mark, "YAML syntax error: " + error.msg);
-    }
+    const YAML::Node document = config::loadYamlDocument(text, name_);
     if (!document.IsMap())
       fail(document.Mark(), "the paper's values are a YAML map with 'version', 'source', "
                             "'replicates', 'agreement', 'values' and 'trends'");
@@ -88,12 +84,7 @@ public:
 
 private:
   [[noreturn]] void fail(const YAML::Mark& mark, const std::string& message) const {
-    // yaml-cpp marks are 0-based; editors count from 1. A null mark points at the file start.
-    config::ConfigIssue issue;
-    issue.where = {name_, mark.is_null() ? 1 : mark.line + 1, mark.is_null() ? 1 : mark.column + 1,
-                   false};
-    issue.message = message;
-    throw config::ConfigError(std::vector<config::ConfigIssue>{issue});
+    config::failAtMark(name_, mark, message);
   }
 
   void checkKeys(const YAML::Node& map, const std::string& where,
