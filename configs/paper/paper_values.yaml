@@ -33,6 +33,10 @@ replicates:          # the paper's replicate counts
 agreement:
   relative: 0.25     # our choice, not the paper's
 
+# Differences below this (in each value's unit) do not count in a trend: the paper prints its
+# numbers to 0.01 mm, deg and %, so a smaller step could not show in them.
+resolution: 0.01
+
 values:
   - id: angle_of_repose.SN42
     what: angle of repose, SN42

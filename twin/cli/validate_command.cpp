@@ -44,7 +44,7 @@ void checkOutputFolder(const std::filesystem::path& out) {
 validation::ValidationPlan planOf(const ValidateOptions& options,
                                   const validation::PaperValues& paper) {
   validation::ValidationPlan plan =
-      options.quick ? validation::quickPlan() : validation::fullPlan(paper);
+      options.quick ? validation::quickPlan(paper) : validation::fullPlan(paper);
   if (!options.fidelity.empty())
     plan.fidelity =
         options.fidelity == "rigid" ? validation::Fidelity::Rigid : validation::Fidelity::Dem;
@@ -156,7 +156,7 @@ void addValidateCommand(CLI::App& app, CommandAction& action) {
       "validate", "Run every experiment at the paper's conditions and compare with its "
                   "measurements: validation.md, validation.json, charts (docs/validation.md)");
   command->add_flag("--quick", options->quick,
-                    "Rigid soil, 2 replicates, one small SN42 heap: minutes, for CI");
+                    "Rigid soil, two small SN42 heaps: well under a minute, for CI");
   command
       ->add_option("--fidelity", options->fidelity,
                    "Soil under the seeds: rigid (a plane, ms per seed) or dem (the EEPA "

@@ -50,7 +50,7 @@ public:
       fail(document.Mark(), "the paper's values are a YAML map with 'version', 'source', "
                             "'replicates', 'agreement', 'values' and 'trends'");
     checkKeys(document, "the file",
-              {"version", "source", "replicates", "agreement", "values", "trends"});
+              {"version", "source", "replicates", "agreement", "resolution", "values", "trends"});
     if (!document["version"] || number(document["version"], "version") != kSchemaVersion)
       fail(document.Mark(), fmt::format("'version: {}' is required", kSchemaVersion));
     PaperValues paper;
@@ -68,6 +68,11 @@ public:
       if (paper.agreement_relative <= 0.0)
         fail(agreement["relative"].Mark(), "'agreement.relative' must be > 0");
     }
+    if (document["resolution"]) {
+      paper.resolution = number(document["resolution"], "resolution");
+      if (paper.resolution < 0.0)
+        fail(document["resolution"].Mark(), "'resolution' must be >= 0");
+    }
     const YAML::Node values = document["values"];
     if (!values || !values.IsSequence() || values.size() == 0)
       fail(document.Mark(), "'values' must be a non-empty list of paper values");
@@ -78,6 +83,8 @@ public:
         fail(trends.Mark(), "'trends' must be a list of trends");
       for (const YAML::Node& trend : trends)
         paper.trends.push_back(readTrend(trend, paper.values));
+      for (PaperTrend& trend : paper.trends)
+        trend.judge.resolution = paper.resolution;
     }
     return paper;
   }
@@ -378,8 +385,13 @@ private:
       if (!x_values.empty() && x_values.size() != series.points.size())
         fail(node["x"].Mark(), fmt::format("'x.values' has {} entries but the series has {} points",
                                            x_values.size(), series.points.size()));
-      for (size_t i = 0; i < series.points.size() && !x_values.empty(); ++i)
+      for (size_t i = 0; i < series.points.size() && !x_values.empty(); ++i) {
         series.points[i].x = x_values[i];
+        // A numeric axis is labelled in the trend's own quantity ("0.57 m/s" of relative
+        // throwing speed, not the belt speed it is set by); names (orientations) stay.
+        if (node["twin"] && numericAxis(readTwinSpec(node["twin"])))
+          series.points[i].label = fmt::format("{:g} {}", x_values[i], trend.x_unit);
+      }
     }
     return trend;
   }
@@ -401,11 +413,8 @@ private:
     return series;
   }
 
-  // One series per variety; the other list field, if any, is the axis.
-  std::vector<TrendSeries> seriesOfSpec(const TwinSpec& spec) const {
-    if (spec.reduction == Reduction::Range)
-      fail(spec.mark, "a trend's 'twin' is a series of means; take a range as a value and "
-                      "list the values' ids instead");
+  // The list field of a trend's `twin:` besides the variety, or "" when there is none.
+  std::string axisOf(const TwinSpec& spec) const {
     std::string axis;
     for (const std::string& field : spec.list_fields)
       if (field != "variety") {
@@ -413,6 +422,20 @@ private:
           fail(spec.marks.at(field), "a trend has one axis: one list besides 'variety'");
         axis = field;
       }
+    return axis;
+  }
+
+  bool numericAxis(const TwinSpec& spec) const {
+    const std::string axis = axisOf(spec);
+    return !axis.empty() && axis != "orientation" && axis != "surface";
+  }
+
+  // One series per variety; the other list field, if any, is the axis.
+  std::vector<TrendSeries> seriesOfSpec(const TwinSpec& spec) const {
+    if (spec.reduction == Reduction::Range)
+      fail(spec.mark, "a trend's 'twin' is a series of means; take a range as a value and "
+                      "list the values' ids instead");
+    const std::string axis = axisOf(spec);
     std::vector<TrendSeries> all;
     for (const std::string& variety : spec.fields.at("variety")) {
       TrendSeries series;
@@ -426,8 +449,8 @@ private:
           fields[axis] = {axis_values[i]};
         SeriesPoint point;
         point.label = axis_values[i]; // empty without an axis: the series name says it
-        const bool numeric_axis = !axis.empty() && axis != "orientation" && axis != "surface";
-        point.x = numeric_axis ? YAML::Load(axis_values[i]).as<double>() : static_cast<double>(i);
+        point.x =
+            numericAxis(spec) ? YAML::Load(axis_values[i]).as<double>() : static_cast<double>(i);
         TwinSpec single = spec;
         single.list_fields.clear();
         point.quantity = quantityOf(single, fields);

@@ -84,6 +84,7 @@ struct TrendJudge {
   double parameter = 0.0;
   std::string largest; // Extremes: label of the expected largest point, empty = any
   std::string smallest;
+  double resolution = 0.0; // the file's `resolution`: smaller differences do not count
 };
 
 struct SeriesPoint {
@@ -119,6 +120,7 @@ struct PaperValues {
   std::string source; // the paper
   PaperReplicates replicates;
   double agreement_relative = 0.25; // a value agrees within this share of the paper's
+  double resolution = 0.01;         // paper units; the paper prints two decimals
   std::vector<PaperValue> values;
   std::vector<PaperTrend> trends;
 };

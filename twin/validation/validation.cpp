@@ -94,16 +94,16 @@ double toleranceOf(const PaperValue& value, double agreement_relative) {
   return value.paper ? agreement_relative * std::abs(*value.paper) : 0.0;
 }
 
-bool strictlyIncreasing(std::span<const double> values) {
+bool strictlyIncreasing(std::span<const double> values, double resolution) {
   for (size_t i = 1; i < values.size(); ++i)
-    if (!(values[i] > values[i - 1]))
+    if (!(values[i] - values[i - 1] > resolution))
       return false;
   return values.size() >= 2;
 }
 
-bool strictlyDecreasing(std::span<const double> values) {
+bool strictlyDecreasing(std::span<const double> values, double resolution) {
   for (size_t i = 1; i < values.size(); ++i)
-    if (!(values[i] < values[i - 1]))
+    if (!(values[i - 1] - values[i] > resolution))
       return false;
   return values.size() >= 2;
 }
@@ -121,14 +121,17 @@ double leastSquaresSlope(std::span<const double> x, std::span<const double> valu
   return variance > 0.0 ? covariance / variance : std::nan("");
 }
 
-bool overallIncreasing(std::span<const double> x, std::span<const double> values) {
-  return values.size() >= 2 && leastSquaresSlope(x, values) > 0.0 && values.back() > values.front();
+bool overallIncreasing(std::span<const double> x, std::span<const double> values,
+                       double resolution) {
+  return values.size() >= 2 && leastSquaresSlope(x, values) > 0.0 &&
+         values.back() - values.front() > resolution;
 }
 
-bool dipAt(std::span<const double> x, std::span<const double> values, double at) {
+bool dipAt(std::span<const double> x, std::span<const double> values, double at,
+           double resolution) {
   for (size_t i = 1; i < x.size(); ++i)
     if (sameX(x[i], at))
-      return values[i] < values[i - 1];
+      return values[i - 1] - values[i] > resolution;
   return false;
 }
 
@@ -137,22 +140,23 @@ bool allAtMost(std::span<const double> values, double limit) {
          std::all_of(values.begin(), values.end(), [limit](double v) { return v <= limit; });
 }
 
-bool nearlyConstant(std::span<const double> values, double relative_range) {
+bool nearlyConstant(std::span<const double> values, double relative_range, double resolution) {
   if (values.empty())
     return false;
   const auto [low, high] = std::minmax_element(values.begin(), values.end());
   const double mean =
       std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
-  return *high - *low <= relative_range * std::abs(mean);
+  return *high - *low <= std::max(relative_range * std::abs(mean), resolution);
 }
 
-bool minimumInside(std::span<const double> values) {
+bool minimumInside(std::span<const double> values, double resolution) {
   if (values.size() < 3)
     return false;
   const size_t lowest = positionOfSmallest(values);
   // Strictly below both ends: a tie with an end is not a dip.
-  return lowest != 0 && lowest != values.size() - 1 && values[lowest] < values.front() &&
-         values[lowest] < values.back();
+  return lowest != 0 && lowest != values.size() - 1 &&
+         values.front() - values[lowest] > resolution &&
+         values.back() - values[lowest] > resolution;
 }
 
 size_t positionOfLargest(std::span<const double> values) {
@@ -161,6 +165,26 @@ size_t positionOfLargest(std::span<const double> values) {
 
 size_t positionOfSmallest(std::span<const double> values) {
   return static_cast<size_t>(std::min_element(values.begin(), values.end()) - values.begin());
+}
+
+std::optional<size_t> clearlyLargest(std::span<const double> values, double resolution) {
+  if (values.empty())
+    return std::nullopt;
+  const size_t largest = positionOfLargest(values);
+  for (size_t i = 0; i < values.size(); ++i)
+    if (i != largest && !(values[largest] - values[i] > resolution))
+      return std::nullopt;
+  return largest;
+}
+
+std::optional<size_t> clearlySmallest(std::span<const double> values, double resolution) {
+  if (values.empty())
+    return std::nullopt;
+  const size_t smallest = positionOfSmallest(values);
+  for (size_t i = 0; i < values.size(); ++i)
+    if (i != smallest && !(values[i] - values[smallest] > resolution))
+      return std::nullopt;
+  return smallest;
 }
 
 namespace {
@@ -203,22 +227,22 @@ TrendVerdict judgeSeries(const TrendJudge& judge, const SeriesValues& series,
   verdict.evidence = seriesText(series, unit);
   switch (judge.kind) {
   case JudgeKind::Increasing:
-    verdict.reproduced = strictlyIncreasing(means);
+    verdict.reproduced = strictlyIncreasing(means, judge.resolution);
     if (!verdict.reproduced)
       verdict.evidence += firstBreak(series, true);
     break;
   case JudgeKind::Decreasing:
-    verdict.reproduced = strictlyDecreasing(means);
+    verdict.reproduced = strictlyDecreasing(means, judge.resolution);
     if (!verdict.reproduced)
       verdict.evidence += firstBreak(series, false);
     break;
   case JudgeKind::OverallIncreasing:
-    verdict.reproduced = overallIncreasing(series.x, means);
+    verdict.reproduced = overallIncreasing(series.x, means, judge.resolution);
     verdict.evidence += fmt::format("; least-squares slope {:.3g} {} per axis unit",
                                     leastSquaresSlope(series.x, means), unit);
     break;
   case JudgeKind::DipAt:
-    verdict.reproduced = dipAt(series.x, means, judge.parameter);
+    verdict.reproduced = dipAt(series.x, means, judge.parameter, judge.resolution);
     break;
   case JudgeKind::AtMost:
     verdict.reproduced = allAtMost(means, judge.parameter);
@@ -228,22 +252,32 @@ TrendVerdict judgeSeries(const TrendJudge& judge, const SeriesValues& series,
     const auto [low, high] = std::minmax_element(means.begin(), means.end());
     const double mean =
         std::accumulate(means.begin(), means.end(), 0.0) / static_cast<double>(means.size());
-    verdict.reproduced = nearlyConstant(means, judge.parameter);
-    verdict.evidence +=
-        fmt::format("; range {:.3g} {} = {:.0f} % of the mean (limit {:.0f} %)", *high - *low, unit,
-                    100.0 * (*high - *low) / std::abs(mean), 100.0 * judge.parameter);
+    verdict.reproduced = nearlyConstant(means, judge.parameter, judge.resolution);
+    if (*high - *low <= judge.resolution)
+      verdict.evidence += fmt::format("; range {:.3g} {}, within the {:g} {} resolution",
+                                      *high - *low, unit, judge.resolution, unit);
+    else
+      verdict.evidence +=
+          fmt::format("; range {:.3g} {} = {:.0f} % of the mean (limit {:.0f} %)", *high - *low,
+                      unit, 100.0 * (*high - *low) / std::abs(mean), 100.0 * judge.parameter);
     break;
   }
   case JudgeKind::MinimumInside:
-    verdict.reproduced = minimumInside(means);
+    verdict.reproduced = minimumInside(means, judge.resolution);
     verdict.evidence += fmt::format("; smallest at {}", series.labels[positionOfSmallest(means)]);
     break;
   case JudgeKind::Extremes: {
-    const std::string& largest = series.labels[positionOfLargest(means)];
-    const std::string& smallest = series.labels[positionOfSmallest(means)];
-    verdict.reproduced = (judge.largest.empty() || largest == judge.largest) &&
-                         (judge.smallest.empty() || smallest == judge.smallest);
-    verdict.evidence += fmt::format("; largest {}, smallest {}", largest, smallest);
+    // An extreme within the resolution of the others is no extreme: ties do not count.
+    const auto largest = clearlyLargest(means, judge.resolution);
+    const auto smallest = clearlySmallest(means, judge.resolution);
+    const auto name = [&](const std::optional<size_t>& position) {
+      return position ? series.labels[*position]
+                      : fmt::format("none clearly (within {:g} {})", judge.resolution, unit);
+    };
+    verdict.reproduced =
+        (judge.largest.empty() || (largest && series.labels[*largest] == judge.largest)) &&
+        (judge.smallest.empty() || (smallest && series.labels[*smallest] == judge.smallest));
+    verdict.evidence += fmt::format("; largest {}, smallest {}", name(largest), name(smallest));
     break;
   }
   }

@@ -52,20 +52,28 @@ std::string agreementName(Agreement agreement);
 double toleranceOf(const PaperValue& value, double agreement_relative);
 
 // --- trend judges, on the series' means in axis order -------------------------------------
-bool strictlyIncreasing(std::span<const double> values);
-bool strictlyDecreasing(std::span<const double> values);
+// `resolution` is the smallest difference that counts (the paper prints 0.01 mm, deg, %):
+// a step up must rise by more than it, an extreme must stand out from the rest by more.
+bool strictlyIncreasing(std::span<const double> values, double resolution = 0.0);
+bool strictlyDecreasing(std::span<const double> values, double resolution = 0.0);
 // Least-squares slope of values over x > 0 and the last value above the first.
-bool overallIncreasing(std::span<const double> x, std::span<const double> values);
+bool overallIncreasing(std::span<const double> x, std::span<const double> values,
+                       double resolution = 0.0);
 double leastSquaresSlope(std::span<const double> x, std::span<const double> values);
 // The point at x == at (within 1e-9 relative) lies below the point before it.
-bool dipAt(std::span<const double> x, std::span<const double> values, double at);
+bool dipAt(std::span<const double> x, std::span<const double> values, double at,
+           double resolution = 0.0);
 bool allAtMost(std::span<const double> values, double limit);
-// (max - min) <= relative_range x |mean of the values|
-bool nearlyConstant(std::span<const double> values, double relative_range);
-bool minimumInside(std::span<const double> values);
+// (max - min) <= max(relative_range x |mean of the values|, resolution)
+bool nearlyConstant(std::span<const double> values, double relative_range, double resolution = 0.0);
+// The smallest value lies below both ends.
+bool minimumInside(std::span<const double> values, double resolution = 0.0);
 // The position of the largest and the smallest value (first of ties).
 size_t positionOfLargest(std::span<const double> values);
 size_t positionOfSmallest(std::span<const double> values);
+// The position of the value above (below) every other by more than `resolution`, if any.
+std::optional<size_t> clearlyLargest(std::span<const double> values, double resolution);
+std::optional<size_t> clearlySmallest(std::span<const double> values, double resolution);
 
 struct TrendVerdict {
   bool evaluated = false;  // every point was run

@@ -96,13 +96,14 @@ ValidationPlan fullPlan(const PaperValues& paper) {
   return plan;
 }
 
-ValidationPlan quickPlan() {
+ValidationPlan quickPlan(const PaperValues& paper) {
   ValidationPlan plan;
   plan.fidelity = Fidelity::Rigid;
   plan.quick = true;
+  // Drops and strip runs on the rigid soil take milliseconds per seed: the paper's counts.
+  plan.throwing_replicates = paper.replicates.throwing;
+  plan.strip_replicates = paper.replicates.strip;
   plan.piling_replicates = 2;
-  plan.throwing_replicates = 2;
-  plan.strip_replicates = 2;
   // A heap of 250 seeds takes minutes of Bullet; 20 seeds take about 15 s.
   plan.piling_seed_count = 20;
   plan.piling_varieties = {"SN42"};
@@ -137,9 +138,8 @@ std::vector<std::string> conditionOverrides(const Condition& condition,
   case Experiment::Strip:
     break;
   }
-  // DEM is the shipped layouts' soil; only the rigid plane needs the key set.
-  if (condition.experiment != Experiment::Piling && plan.fidelity == Fidelity::Rigid)
-    overrides.push_back("tray.soil_model=rigid");
+  if (condition.experiment != Experiment::Piling)
+    overrides.push_back("tray.soil_model=" + fidelityName(plan.fidelity));
   return overrides;
 }
 

@@ -39,8 +39,8 @@ struct ValidationPlan {
 
 // The paper's replicate counts and the layouts as shipped (DEM).
 ValidationPlan fullPlan(const PaperValues& paper);
-// For CI: rigid soil, 2 replicates per condition, one SN42 heap of 40 seeds.
-ValidationPlan quickPlan();
+// For CI: rigid soil, the paper's drops and strip runs, two SN42 heaps of 20 seeds.
+ValidationPlan quickPlan(const PaperValues& paper);
 
 // The shipped layout a condition runs ("configs/throwing_test.yaml").
 std::string layoutOf(Experiment experiment);

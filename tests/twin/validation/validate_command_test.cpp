@@ -3,7 +3,7 @@
 // agrees with; validation.json has an entry for every number of the reference file, with
 // the twin's value, its spread, the paper's value and the difference, and states the
 // fidelity and replicates it ran; a bad option or a bad --out exits 2 and writes nothing.
-// This runs the twin end to end (about a minute): label slow.
+// This runs the twin end to end (about 20 s): label slow.
 
 #include "../run_command.h"
 
@@ -47,7 +47,11 @@ TEST(ValidateCommand, QuickWritesTheReportWithEveryPaperNumber) {
   const YAML::Node json = YAML::LoadFile((out / "validation.json").string());
   EXPECT_EQ(json["fidelity"].as<std::string>(), "rigid");
   EXPECT_TRUE(json["quick"].as<bool>());
-  EXPECT_EQ(json["replicates"]["throwing"].as<int>(), 2);
+  // The rigid soil affords the paper's drops and strip runs; heaps are cut to two.
+  EXPECT_EQ(json["replicates"]["throwing"].as<int>(), 5);
+  EXPECT_EQ(json["replicates"]["strip"].as<int>(), 3);
+  EXPECT_EQ(json["replicates"]["piling"].as<int>(), 2);
+  EXPECT_EQ(json["piling_seed_count"].as<std::string>(), "20");
   const YAML::Node reference = referenceValues();
   ASSERT_EQ(json["values"].size(), reference.size());
   for (size_t i = 0; i < reference.size(); ++i) {

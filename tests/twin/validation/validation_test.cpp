@@ -4,7 +4,8 @@
 // |paper|; a value agrees within the paper's own simulation's difference where stated, else
 // within the relative tolerance; the monotone judges say no to a series with one step the
 // wrong way or a flat step, the overall judge accepts one dip, the dip judge finds it at its
-// x, the extreme judges name the orientation; a trend over several varieties is reproduced
+// x, the extreme judges name the orientation and refuse a tie; steps smaller than the paper's
+// printed resolution (0.01) do not count; a trend over several varieties is reproduced
 // only when every variety shows it, and a condition that was not run makes values and trends
 // "not run" rather than agreeing. All numbers are worked by hand.
 
@@ -77,6 +78,22 @@ TEST(Validation, MonotoneJudgesRefuseAWrongOrFlatStep) {
   EXPECT_FALSE(strictlyDecreasing(std::vector<double>{3.0, 1.0, 2.0}));
 }
 
+TEST(Validation, StepsWithinTheResolutionDoNotCount) {
+  // The paper prints 0.01 mm: a rise of 0.005 mm could not show in its numbers.
+  EXPECT_TRUE(strictlyIncreasing(std::vector<double>{1.0, 1.005}, 0.0));
+  EXPECT_FALSE(strictlyIncreasing(std::vector<double>{1.0, 1.005}, 0.01));
+  EXPECT_TRUE(strictlyIncreasing(std::vector<double>{1.0, 1.02}, 0.01));
+  EXPECT_FALSE(strictlyDecreasing(std::vector<double>{1.02, 1.015}, 0.01));
+  EXPECT_FALSE(minimumInside(std::vector<double>{1.0, 0.995, 1.2}, 0.01));
+  EXPECT_TRUE(nearlyConstant(std::vector<double>{0.0, 0.004, 0.0}, 0.3, 0.01)); // 0.004 <= 0.01
+  EXPECT_FALSE(nearlyConstant(std::vector<double>{0.0, 0.004, 0.0}, 0.3, 0.0)); // 300 % of mean
+  // An extreme must stand out from every other point by more than the resolution.
+  EXPECT_EQ(clearlyLargest(std::vector<double>{1.0, 1.5, 1.495}, 0.01), std::nullopt);
+  EXPECT_EQ(clearlyLargest(std::vector<double>{1.0, 1.5, 1.48}, 0.01), 1u);
+  EXPECT_EQ(clearlySmallest(std::vector<double>{0.0, 0.0, 0.0}, 0.01), std::nullopt);
+  EXPECT_EQ(clearlySmallest(std::vector<double>{0.3, 0.0, 0.2}, 0.01), 1u);
+}
+
 TEST(Validation, OverallIncreasingAcceptsOneDipAndDipAtFindsIt) {
   const std::vector<double> speeds = {0.57, 0.82, 1.07, 1.32, 1.57};
   const std::vector<double> dip = {10.0, 12.0, 15.0, 14.0, 18.0};
@@ -115,13 +132,19 @@ TEST(Validation, ExtremesJudgeNamesTheOrientation) {
   const TrendJudge judge{.kind = JudgeKind::Extremes,
                          .parameter = 0.0,
                          .largest = "vertical",
-                         .smallest = "horizontal"};
+                         .smallest = "horizontal",
+                         .resolution = 0.01};
   const TrendVerdict yes = judgeSeries(judge, orientationSeries(4.0, 5.0, 6.0), "mm");
   EXPECT_TRUE(yes.evaluated);
   EXPECT_TRUE(yes.reproduced);
   const TrendVerdict no = judgeSeries(judge, orientationSeries(5.0, 4.0, 6.0), "mm");
   EXPECT_FALSE(no.reproduced);
   EXPECT_NE(no.evidence.find("smallest lateral"), std::string::npos) << no.evidence;
+  // Three equal rolls have no largest: a tie is no extreme, whichever comes first.
+  const TrendVerdict tie = judgeSeries(judge, orientationSeries(0.0, 0.0, 0.0), "mm");
+  EXPECT_FALSE(tie.reproduced);
+  EXPECT_NE(tie.evidence.find("largest none clearly (within 0.01 mm)"), std::string::npos)
+      << tie.evidence;
   SeriesValues missing = orientationSeries(4.0, 5.0, 6.0);
   missing.points[1] = Estimate{};
   EXPECT_FALSE(judgeSeries(judge, missing, "mm").evaluated);
