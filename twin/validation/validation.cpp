@@ -167,24 +167,28 @@ size_t positionOfSmallest(std::span<const double> values) {
   return static_cast<size_t>(std::min_element(values.begin(), values.end()) - values.begin());
 }
 
-std::optional<size_t> clearlyLargest(std::span<const double> values, double resolution) {
+namespace {
+
+// The extreme (sign +1: largest, -1: smallest) if it differs from every other value by more
+// than the resolution.
+std::optional<size_t> standingOut(std::span<const double> values, double resolution, double sign) {
   if (values.empty())
     return std::nullopt;
-  const size_t largest = positionOfLargest(values);
+  const size_t extreme = sign > 0.0 ? positionOfLargest(values) : positionOfSmallest(values);
   for (size_t i = 0; i < values.size(); ++i)
-    if (i != largest && !(values[largest] - values[i] > resolution))
+    if (i != extreme && !(sign * (values[extreme] - values[i]) > resolution))
       return std::nullopt;
-  return largest;
+  return extreme;
+}
+
+} // namespace
+
+std::optional<size_t> clearlyLargest(std::span<const double> values, double resolution) {
+  return standingOut(values, resolution, 1.0);
 }
 
 std::optional<size_t> clearlySmallest(std::span<const double> values, double resolution) {
-  if (values.empty())
-    return std::nullopt;
-  const size_t smallest = positionOfSmallest(values);
-  for (size_t i = 0; i < values.size(); ++i)
-    if (i != smallest && !(values[i] - values[smallest] > resolution))
-      return std::nullopt;
-  return smallest;
+  return standingOut(values, resolution, -1.0);
 }
 
 namespace {
