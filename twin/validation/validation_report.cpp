@@ -328,19 +328,24 @@ std::vector<TrendChart> trendCharts(const ValidationResult& result) {
     const SeriesPoint& first = row.trend.series.front().points.front();
     chart.panel.y_label = fmt::format("{} ({})", measureName(first.quantity.measure),
                                       measureUnit(first.quantity.measure));
-    plots::ChartSeries paper{"paper", {}};
+    // The twin's series first, then the paper's printed points of each (one series per
+    // variety, so that lines join only a variety's own points).
+    std::vector<plots::ChartSeries> printed_series;
     for (size_t s = 0; s < row.series.size(); ++s) {
       plots::ChartSeries series{"twin " + row.series[s].values.name, {}};
+      plots::ChartSeries printed{"paper " + row.series[s].values.name, {}};
       for (size_t p = 0; p < row.series[s].values.points.size(); ++p) {
         const Estimate& estimate = row.series[s].values.points[p];
         series.points.push_back({row.series[s].values.x[p], estimate.mean, estimate.sd});
-        if (const auto printed = paperValueAt(row.trend.series[s].points[p], result))
-          paper.points.push_back({row.series[s].values.x[p], *printed, 0.0});
+        if (const auto paper = paperValueAt(row.trend.series[s].points[p], result))
+          printed.points.push_back({row.series[s].values.x[p], *paper, 0.0});
       }
       chart.panel.series.push_back(series);
+      if (!printed.points.empty())
+        printed_series.push_back(printed);
     }
-    if (!paper.points.empty())
-      chart.panel.series.push_back(paper);
+    chart.panel.series.insert(chart.panel.series.end(), printed_series.begin(),
+                              printed_series.end());
     charts.push_back(chart);
   }
   return charts;

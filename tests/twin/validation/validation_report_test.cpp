@@ -125,13 +125,17 @@ TEST(ValidationReport, TrendChartsCarryThePaperPointsOnTheirSeries) {
     return chart.file_stem == "trend-roll_grows_with_inclination";
   });
   ASSERT_NE(inclination, charts.end());
-  ASSERT_EQ(inclination->panel.series.size(), 4u); // three varieties and the paper
-  const plots::ChartSeries& printed = inclination->panel.series.back();
-  EXPECT_EQ(printed.label, "paper");
-  // The paper prints the rolls at 0 and 15 deg of each variety.
-  ASSERT_EQ(printed.points.size(), 6u);
+  // Three varieties, then the paper's rolls at 0 and 15 deg of each.
+  ASSERT_EQ(inclination->panel.series.size(), 6u);
+  const plots::ChartSeries& printed = inclination->panel.series[3];
+  EXPECT_EQ(printed.label, "paper SN42");
+  ASSERT_EQ(printed.points.size(), 2u);
+  EXPECT_DOUBLE_EQ(printed.points[0].x, 0.0);
+  EXPECT_DOUBLE_EQ(printed.points[0].y, 5.09);
   EXPECT_DOUBLE_EQ(printed.points[1].x, 15.0);
   EXPECT_DOUBLE_EQ(printed.points[1].y, 43.16);
+  EXPECT_EQ(inclination->panel.series[5].label, "paper ZD39");
+  EXPECT_DOUBLE_EQ(inclination->panel.series[5].points[1].y, 36.2);
 }
 
 } // namespace
