@@ -55,7 +55,7 @@ public:
       fail(document.Mark(), fmt::format("'version: {}' is required", kSchemaVersion));
     PaperValues paper;
     paper.file = name_;
-    paper.source = text_of(document["source"], "source");
+    paper.source = textOf(document["source"], "source");
     if (const YAML::Node replicates = document["replicates"]) {
       checkKeys(replicates, "'replicates'", {"piling", "throwing", "strip"});
       paper.replicates.piling = count(replicates["piling"], "replicates.piling");
@@ -110,7 +110,7 @@ private:
     }
   }
 
-  std::string text_of(const YAML::Node& node, const std::string& key) const {
+  std::string textOf(const YAML::Node& node, const std::string& key) const {
     if (!node || !node.IsScalar() || node.Scalar().empty())
       fail(node ? node.Mark() : YAML::Mark::null_mark(),
            fmt::format("'{}' must be a non-empty text", key));
@@ -139,17 +139,17 @@ private:
               {"id", "what", "paper", "paper_text", "unit", "source", "paper_simulation_difference",
                "twin"});
     PaperValue value;
-    value.id = text_of(node["id"], "id");
+    value.id = textOf(node["id"], "id");
     for (const PaperValue& other : earlier)
       if (other.id == value.id)
         fail(node["id"].Mark(), fmt::format("duplicate value id '{}'", value.id));
-    value.what = text_of(node["what"], "what");
-    value.unit = text_of(node["unit"], "unit");
-    value.source = text_of(node["source"], "source");
+    value.what = textOf(node["what"], "what");
+    value.unit = textOf(node["unit"], "unit");
+    value.source = textOf(node["source"], "source");
     if (node["paper"])
       value.paper = number(node["paper"], "paper");
     if (node["paper_text"])
-      value.paper_text = text_of(node["paper_text"], "paper_text");
+      value.paper_text = textOf(node["paper_text"], "paper_text");
     if (!value.paper && value.paper_text.empty())
       fail(node.Mark(), fmt::format("value '{}' needs 'paper' (the printed number) or "
                                     "'paper_text' (what the paper says instead)",
@@ -181,7 +181,7 @@ private:
     checkKeys(node, "'twin'", allowed);
     TwinSpec spec;
     spec.mark = node.Mark();
-    const std::string experiment = text_of(node["experiment"], "twin.experiment");
+    const std::string experiment = textOf(node["experiment"], "twin.experiment");
     if (experiment == "piling")
       spec.experiment = Experiment::Piling;
     else if (experiment == "throwing")
@@ -193,7 +193,7 @@ private:
            fmt::format("unknown experiment '{}' (piling, throwing or strip)", experiment));
     spec.measure = readMeasure(node["measure"], spec.experiment);
     if (node["reduce"]) {
-      const std::string reduce = text_of(node["reduce"], "twin.reduce");
+      const std::string reduce = textOf(node["reduce"], "twin.reduce");
       if (reduce != "range" && reduce != "mean")
         fail(node["reduce"].Mark(), fmt::format("unknown reduce '{}' (mean or range)", reduce));
       spec.reduction = reduce == "range" ? Reduction::Range : Reduction::Mean;
@@ -209,9 +209,9 @@ private:
           fail(item.second.Mark(), fmt::format("'{}' lists no values", key));
         spec.list_fields.push_back(key);
         for (const YAML::Node& entry : item.second)
-          spec.fields[key].push_back(text_of(entry, key));
+          spec.fields[key].push_back(textOf(entry, key));
       } else {
-        spec.fields[key].push_back(text_of(item.second, key));
+        spec.fields[key].push_back(textOf(item.second, key));
       }
     }
     checkFields(spec);
@@ -219,7 +219,7 @@ private:
   }
 
   Measure readMeasure(const YAML::Node& node, Experiment experiment) const {
-    const std::string name = text_of(node, "twin.measure");
+    const std::string name = textOf(node, "twin.measure");
     const std::map<std::string, std::pair<Measure, Experiment>> measures = {
         {"angle", {Measure::Angle, Experiment::Piling}},
         {"bounce", {Measure::Bounce, Experiment::Throwing}},
@@ -347,9 +347,9 @@ private:
     } else {
       judge.kind = JudgeKind::Extremes;
       if (node["largest"])
-        judge.largest = text_of(node["largest"], "judge.largest");
+        judge.largest = textOf(node["largest"], "judge.largest");
       if (node["smallest"])
-        judge.smallest = text_of(node["smallest"], "judge.smallest");
+        judge.smallest = textOf(node["smallest"], "judge.smallest");
     }
     if (node.size() != 1 && judge.kind != JudgeKind::Extremes)
       fail(node.Mark(), "a judge map has one key (largest and smallest may go together)");
@@ -359,15 +359,15 @@ private:
   PaperTrend readTrend(const YAML::Node& node, const std::vector<PaperValue>& values) const {
     checkKeys(node, "a trend", {"id", "statement", "source", "judge", "x", "twin", "values"});
     PaperTrend trend;
-    trend.id = text_of(node["id"], "id");
-    trend.statement = text_of(node["statement"], "statement");
-    trend.source = text_of(node["source"], "source");
+    trend.id = textOf(node["id"], "id");
+    trend.statement = textOf(node["statement"], "statement");
+    trend.source = textOf(node["source"], "source");
     trend.judge = readJudge(node["judge"]);
     std::vector<double> x_values;
     if (const YAML::Node x = node["x"]) {
       checkKeys(x, "'x'", {"name", "unit", "values"});
-      trend.x_name = text_of(x["name"], "x.name");
-      trend.x_unit = text_of(x["unit"], "x.unit");
+      trend.x_name = textOf(x["name"], "x.name");
+      trend.x_unit = textOf(x["unit"], "x.unit");
       if (!x["values"] || !x["values"].IsSequence())
         fail(x.Mark(), "'x.values' must be a list of numbers");
       for (const YAML::Node& entry : x["values"])
@@ -403,7 +403,7 @@ private:
     TrendSeries series;
     series.name = trend_id;
     for (const YAML::Node& entry : node) {
-      const std::string id = text_of(entry, "values");
+      const std::string id = textOf(entry, "values");
       const auto found = std::find_if(values.begin(), values.end(),
                                       [&](const PaperValue& value) { return value.id == id; });
       if (found == values.end())
