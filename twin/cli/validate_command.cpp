@@ -11,8 +11,10 @@
 #include "twin/validation/validation_runs.h"
 #include "twin/version.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <iostream>
 #include <memory>
 
