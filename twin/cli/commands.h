@@ -19,5 +19,6 @@ void addSeedsCommand(CLI::App& app, CommandAction& action);
 void addDoeCommand(CLI::App& app, CommandAction& action);
 void addCalibrateCommand(CLI::App& app, CommandAction& action);
 void addDiagnoseCommand(CLI::App& app, CommandAction& action);
+void addValidateCommand(CLI::App& app, CommandAction& action);
 
 } // namespace seedtwin::cli

@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
   addDoeCommand(app, action);
   addCalibrateCommand(app, action);
   addDiagnoseCommand(app, action);
+  addValidateCommand(app, action);
 
   try {
     app.parse(argc, argv);
