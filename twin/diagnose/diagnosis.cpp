@@ -116,29 +116,49 @@ public:
     return results;
   }
 
+  // Two passes: the replicate variance of a condition comes from a few replicates (4 dof with
+  // 3 + 3), and a chance underestimate at one condition would dominate chi^2. The second pass
+  // floors each condition's variance at the observable's coefficient of variation pooled over
+  // all conditions, times the condition's simulated mean squared.
   void compare(SimulatedValue& result) const {
-    result.comparisons.clear();
-    result.condition_chi2.assign(conditions_.size(), 0.0);
-    result.chi2 = 0.0;
-    for (std::size_t c = 0; c < conditions_.size(); ++c)
-      for (std::size_t k = 0; k < observables_.size(); ++k) {
-        std::vector<double> measured;
-        for (const auto& row : conditions_[c].measured)
-          measured.push_back(row.at(k));
-        std::vector<double> simulated;
-        for (const auto& run : result.runs[c])
-          simulated.push_back(run.at(k));
-        Comparison comparison =
-            compareReplicates(measured, conditions_[c].replicates_per_row, simulated,
-                              observables_[k].noise_floor, settings_.significance);
-        comparison.condition = c;
-        comparison.observable = k;
-        if (std::isfinite(comparison.z)) {
-          result.condition_chi2[c] += comparison.z * comparison.z;
-          result.chi2 += comparison.z * comparison.z;
+    const std::size_t observables = observables_.size();
+    std::vector<double> pooled_cv2(observables, 0.0);
+    std::vector<int> pooled_count(observables, 0);
+    for (int pass = 0; pass < 2; ++pass) {
+      result.comparisons.clear();
+      result.condition_chi2.assign(conditions_.size(), 0.0);
+      result.chi2 = 0.0;
+      for (std::size_t c = 0; c < conditions_.size(); ++c)
+        for (std::size_t k = 0; k < observables; ++k) {
+          std::vector<double> measured;
+          for (const auto& row : conditions_[c].measured)
+            measured.push_back(row.at(k));
+          std::vector<double> simulated;
+          for (const auto& run : result.runs[c])
+            simulated.push_back(run.at(k));
+          double floor = observables_[k].noise_floor;
+          if (pass == 1 && pooled_count[k] > 0) {
+            const double mean = meanAndSd(simulated).mean;
+            if (std::isfinite(mean))
+              floor = std::max(floor, std::sqrt(pooled_cv2[k] / pooled_count[k]) * std::abs(mean));
+          }
+          Comparison comparison = compareReplicates(measured, conditions_[c].replicates_per_row,
+                                                    simulated, floor, settings_.significance);
+          comparison.condition = c;
+          comparison.observable = k;
+          if (pass == 0 && std::isfinite(comparison.replicate_variance) &&
+              std::abs(comparison.simulated_mean) > observables_[k].noise_floor) {
+            pooled_cv2[k] += comparison.replicate_variance /
+                             (comparison.simulated_mean * comparison.simulated_mean);
+            ++pooled_count[k];
+          }
+          if (std::isfinite(comparison.z)) {
+            result.condition_chi2[c] += comparison.z * comparison.z;
+            result.chi2 += comparison.z * comparison.z;
+          }
+          result.comparisons.push_back(comparison);
         }
-        result.comparisons.push_back(comparison);
-      }
+    }
   }
 
   const std::vector<Observable>& observables() const {
@@ -240,6 +260,7 @@ std::pair<double, double> profileInterval(const std::vector<ProfilePoint>& profi
 struct HeldOut {
   std::vector<double> error; // per observable, SI
   double chi2 = 0.0;
+  std::vector<double> refitted; // the parameter fitted without each group in turn
 };
 
 // Simulated mean at `value`, linear between the two simulated values around it.
@@ -279,9 +300,15 @@ HeldOut heldOut(const std::vector<SimulatedValue>& simulated,
         profile.push_back({value.value, chi2});
       }
       fitted = profileMinimum(profile).value;
+      result.refitted.push_back(fitted);
     }
-    for (std::size_t i = 0; i < simulated.front().comparisons.size(); ++i) {
-      const Comparison& reference = simulated.front().comparisons[i];
+    // The simulated value nearest the refit supplies the standard error of the difference.
+    const auto nearest = std::min_element(
+        simulated.begin(), simulated.end(), [fitted](const auto& a, const auto& b) {
+          return std::abs(a.value - fitted) < std::abs(b.value - fitted);
+        });
+    for (std::size_t i = 0; i < nearest->comparisons.size(); ++i) {
+      const Comparison& reference = nearest->comparisons[i];
       if (conditions[reference.condition].holdout_group != group ||
           std::isnan(reference.measured_mean))
         continue;
@@ -291,12 +318,9 @@ HeldOut heldOut(const std::vector<SimulatedValue>& simulated,
         continue;
       squared[reference.observable] += difference * difference;
       ++counts[reference.observable];
-      // The nearest simulated value's z, rescaled to the interpolated prediction.
-      const double scale = reference.z != 0.0 && std::isfinite(reference.z)
-                               ? (reference.measured_mean - reference.simulated_mean) / reference.z
-                               : 0.0;
-      if (scale > 0.0)
-        result.chi2 += (difference / scale) * (difference / scale);
+      if (reference.standard_error > 0.0)
+        result.chi2 +=
+            (difference / reference.standard_error) * (difference / reference.standard_error);
     }
   }
   for (std::size_t k = 0; k < observable_count; ++k)
@@ -349,8 +373,10 @@ Comparison compareReplicates(const std::vector<double>& measured, int replicates
   }
   variance = dof > 0 ? variance / dof : 0.0;
   variance = std::max(variance, noise_floor * noise_floor);
+  comparison.replicate_variance = variance;
   const double standard_error =
       std::sqrt(variance * (1.0 / comparison.measured_count + 1.0 / comparison.simulated_count));
+  comparison.standard_error = standard_error;
   const double difference = comparison.measured_mean - comparison.simulated_mean;
   comparison.z =
       standard_error > 0.0 ? difference / standard_error : (difference == 0.0 ? 0.0 : kNaN);
@@ -469,6 +495,27 @@ Diagnosis diagnose(const std::vector<Observable>& observables,
         heldOut(simulated[i], conditions, observables.size(), !candidates[i].discrete);
     result.heldout_error = held.error;
     result.heldout_chi2 = held.chi2;
+    // The jackknife over hold-out groups (Efron and Tibshirani 1993, ch. 11) sees every source
+    // of scatter in the estimate, also what the replicate variances miss (seeds that tumble
+    // off their line make the statistics heavy-tailed); the interval reported is the wider
+    // of the profile's and the jackknife's theta +- t(0.975, G - 1) SE.
+    const std::size_t groups = held.refitted.size();
+    if (groups >= 3) {
+      double mean_refit = 0.0;
+      for (double value : held.refitted)
+        mean_refit += value / static_cast<double>(groups);
+      double squares = 0.0;
+      for (double value : held.refitted)
+        squares += (value - mean_refit) * (value - mean_refit);
+      const double jackknife_se =
+          std::sqrt(static_cast<double>(groups - 1) / static_cast<double>(groups) * squares);
+      const double half_width =
+          doe::tQuantile(0.975, static_cast<double>(groups - 1)) * jackknife_se;
+      result.interval_low =
+          std::max(candidates[i].low, std::min(result.interval_low, best.value - half_width));
+      result.interval_high =
+          std::min(candidates[i].high, std::max(result.interval_high, best.value + half_width));
+    }
     const auto nearest = std::min_element(
         simulated[i].begin(), simulated[i].end(), [&](const auto& a, const auto& b) {
           return std::abs(a.value - best.value) < std::abs(b.value - best.value);
@@ -501,6 +548,20 @@ Diagnosis diagnose(const std::vector<Observable>& observables,
         diagnosis.candidates.size() > 1 ? " (" + diagnosis.candidates[1].candidate.effect + ")"
                                         : "",
         margin, settings.name_margin, best.heldout_chi2, diagnosis.baseline_heldout_chi2);
+    // Named is not the same as explained: say when the fit still misses by far more than the
+    // noise, or sits at the edge of the effect's physical range.
+    const double per_term = best.chi2 / std::max(1.0, terms);
+    if (per_term > 4.0)
+      diagnosis.verdict += fmt::format(
+          " It explains only part of the disagreement: chi^2 per comparison is still {:.1f} "
+          "after the fit (about 1 expected), so a cause outside the catalog remains.",
+          per_term);
+    if (!best.candidate.discrete &&
+        (best.value <= best.candidate.low || best.value >= best.candidate.high))
+      diagnosis.verdict += fmt::format(" Its value lies at the edge of its physical range ({} to "
+                                       "{} {}).",
+                                       formatValue(best.candidate.low),
+                                       formatValue(best.candidate.high), best.candidate.unit);
   } else if (best.score >= settings.name_score && margin >= settings.name_margin) {
     diagnosis.verdict = fmt::format(
         "No cause is named: {} fits these conditions (AIC lower by {:.1f}) but does not predict "

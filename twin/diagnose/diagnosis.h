@@ -11,8 +11,9 @@
 //   y_r give the standardised difference
 //       z_ck = (mean(m) - mean(y)) / (s sqrt(1/n_m + 1/n_y)),
 //   with s^2 the pooled replicate variance of both samples (floored by the observable's noise
-//   floor, e.g. the camera's 0.5 mm), so z is a two-sample t statistic; p from Student's t
-//   with n_m + n_y - 2 degrees of freedom. A difference "exceeds replicate noise" when p < 0.05.
+//   floor, e.g. the camera's 0.5 mm, and by the observable's coefficient of variation pooled
+//   over conditions times the condition's mean), so z is a two-sample t statistic; p from Student's
+//   t with n_m + n_y - 2 degrees of freedom. A difference "exceeds replicate noise" when p < 0.05.
 // - chi^2(theta) = sum z_ck^2 is -2 log L up to a constant for Gaussian replicate means, so
 //   AIC = chi^2 + 2k (Akaike 1974; k = 1 per candidate, 0 for the baseline). A candidate's
 //   score is AIC(baseline) - AIC(candidate): Burnham & Anderson (2002) read a difference above
@@ -23,7 +24,8 @@
 //   located by a parabola through the best point and its neighbours; the 95 % interval is
 //   where the profile stays within F(1, dof)_0.95 of its minimum (Wilks' 3.84 with the
 //   replicate variances estimated from dof = n_m + n_y - 2; Birge-scaled when the best
-//   chi^2 exceeds the number of terms), from the parabola near the minimum.
+//   chi^2 exceeds the number of terms), from the parabola near the minimum; widened, where
+//   wider, to the jackknife interval over the hold-out refits (theta +- t SE_jackknife).
 // - Held out: every hold-out group (e.g. one belt speed) is left out in turn, the parameter
 //   refitted on the rest, and the held-out conditions predicted by interpolating the
 //   simulated means between grid values; the held-out error is the RMS of measured minus
@@ -113,6 +115,8 @@ struct Comparison {
   double simulated_mean = 0.0;
   double simulated_sd = 0.0;
   int simulated_count = 0;
+  double replicate_variance = 0.0; // SI^2, pooled and floored, as used in z
+  double standard_error = 0.0;     // SI, of measured mean - simulated mean
   double z = 0.0;
   double p = 1.0;
   bool exceeds_noise = false;

@@ -27,11 +27,11 @@ TEST(CompareReplicates, IsTheTwoSampleTTestWithPooledVariance) {
   EXPECT_TRUE(mean_row.exceeds_noise);
 }
 
-// Two observables at three speeds. Effects: "shift" adds p x speed to observable 0, "spread"
+// Two observables at five speeds. Effects: "shift" adds p x speed to observable 0, "spread"
 // adds p to observable 1, "twin_a" and "twin_b" both add p to observable 1 (indistinguishable).
 // Replicate noise SD 0.1 on both.
 struct FakeBench {
-  std::vector<double> speeds{0.5, 1.0, 1.5};
+  std::vector<double> speeds{0.5, 0.75, 1.0, 1.25, 1.5};
   std::vector<double> truth(double speed, double shift, double spread) const {
     return {1.0 + 0.2 * speed + shift * speed, 0.5 + spread};
   }

@@ -66,14 +66,13 @@ void expectNamed(const Trial& trial, const std::string& effect) {
   EXPECT_LE(named.interval_low, trial.hidden.value);
   EXPECT_GE(named.interval_high, trial.hidden.value);
   EXPECT_LT(named.heldout_chi2, diagnosis.baseline_heldout_chi2);
-  // The held-out error shrinks on at least one observable and the sum over observables falls.
-  double baseline_total = 0.0;
-  double named_total = 0.0;
-  for (std::size_t k = 0; k < diagnosis.observables.size(); ++k) {
-    baseline_total += diagnosis.baseline_heldout_error[k];
-    named_total += named.heldout_error[k];
-  }
-  EXPECT_LT(named_total, baseline_total);
+  // The gain in the observable's units: the observable the effect acts on is predicted at
+  // least 30 % better on held-out conditions (the others stay at their noise).
+  double best_gain = 0.0;
+  for (std::size_t k = 0; k < diagnosis.observables.size(); ++k)
+    best_gain =
+        std::max(best_gain, 1.0 - named.heldout_error[k] / diagnosis.baseline_heldout_error[k]);
+  EXPECT_GT(best_gain, 0.3);
 }
 
 TEST(StripDiagnosis, FindsAHiddenLateralReleaseVelocity) {
