@@ -6,6 +6,7 @@ set(SEEDTWIN_BUILT_IN_CONFIGS
   configs/strip_width_bench.yaml
   configs/throwing_test.yaml
   configs/piling_test.yaml
+  configs/diagnosis_strip.yaml
   configs/bench/paper_bench.yaml
   configs/seeds/JD17.yaml
   configs/seeds/SN42.yaml

@@ -1,5 +1,6 @@
 #include "twin/diagnose/diagnosis_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <set>
@@ -134,6 +135,8 @@ std::vector<plots::ChartPanel> residualPanels(const Diagnosis& diagnosis,
         const double difference = shown(observable, row.measured_mean - row.simulated_mean);
         result.points.push_back({at->second, difference, std::abs(difference / row.z)});
       }
+      std::stable_sort(result.points.begin(), result.points.end(),
+                       [](const auto& a, const auto& b) { return a.x < b.x; });
       return result;
     };
     panel.series.push_back(series("baseline", diagnosis.baseline));
