@@ -2,6 +2,7 @@
 
 #include "machines/rigid_world.h"
 #include "seeds/orientation.h"
+#include "seeds/random.h"
 #include "seeds/seed_lot.h"
 #include "twin/analysis/angle_of_repose.h"
 #include "twin/seed_body.h"
@@ -23,11 +24,8 @@ namespace {
 constexpr machines::ContactPairCoefficients kSeedWall{0.5, 0.35, 0.05};
 
 std::uint64_t replicateSeed(std::uint64_t seed, int replicate) {
-  // splitmix64 of the run seed advanced by the replicate: replicates are independent streams.
-  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(replicate + 1);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
+  // Replicates are independent streams of the run seed.
+  return seeds::splitmix64(seed + 0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(replicate));
 }
 
 double highestTop(const SeedBody& body, const machines::RigidBodyState& state) {
@@ -46,12 +44,8 @@ PileRecord runPile(const Layout& layout, const SeedSpecies& species, std::uint64
   const machines::LoadingBoxSettings& box_settings = layout.piling;
   std::mt19937_64 random(seed);
   machines::RigidWorld world(machines::RigidWorldSettings{.gravity = {0.0, 0.0, -9.81}});
-  const machines::ContactPairCoefficients seed_seed{species.seed_seed.restitution,
-                                                    species.seed_seed.sliding_friction,
-                                                    species.seed_seed.rolling_friction};
-  const machines::ContactPairCoefficients seed_soil{species.seed_soil.restitution,
-                                                    species.seed_soil.sliding_friction,
-                                                    species.seed_soil.rolling_friction};
+  const machines::ContactPairCoefficients seed_seed = contactCoefficients(species.seed_seed);
+  const machines::ContactPairCoefficients seed_soil = contactCoefficients(species.seed_soil);
   const seeds::SeedModel model = seeds::meanSeedModel(species.variety, seedShapeModel(layout));
   const double mean_radius = std::cbrt(model.mass.volume * 3.0 / (4.0 * std::numbers::pi));
   const machines::SurfacePairMapping soil =

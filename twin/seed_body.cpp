@@ -34,6 +34,10 @@ SeedBody makeSeedBody(const seeds::SeedModel& mean_model, double scale, double d
   return body;
 }
 
+machines::ContactPairCoefficients contactCoefficients(const soil::EepaParameters& pair) {
+  return {pair.restitution, pair.sliding_friction, pair.rolling_friction};
+}
+
 machines::SeedBodyDescription bulletSeed(const SeedBody& body,
                                          const machines::BulletMaterial& material,
                                          const machines::RigidBodyState& body_frame_state) {

@@ -5,6 +5,7 @@
 
 #include "machines/rigid_world.h"
 #include "seeds/seed_models.h"
+#include "soil/contact/eepa_parameters.h"
 
 #include <Eigen/Geometry>
 
@@ -24,6 +25,10 @@ struct SeedBody {
 SeedBody makeSeedBody(const seeds::SeedModel& mean_model, double scale, double density);
 
 // Bullet's description of the seed at a pose given for its body (L, W, T) axes.
+// The restitution, sliding and rolling friction of an EEPA pair (paper Tables 1 and 9) as
+// Bullet's contact takes them.
+machines::ContactPairCoefficients contactCoefficients(const soil::EepaParameters& pair);
+
 machines::SeedBodyDescription bulletSeed(const SeedBody& body,
                                          const machines::BulletMaterial& material,
                                          const machines::RigidBodyState& body_frame_state);

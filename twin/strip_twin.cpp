@@ -151,9 +151,7 @@ private:
 
   void buildSurfaces(const PatchProvider& patch_provider) {
     const double seed_radius = seeds_.empty() ? 3.5e-3 : seeds_.front().body.equivalent_radius;
-    const machines::ContactPairCoefficients seed_seed{species_.seed_seed.restitution,
-                                                      species_.seed_seed.sliding_friction,
-                                                      species_.seed_seed.rolling_friction};
+    const machines::ContactPairCoefficients seed_seed = contactCoefficients(species_.seed_seed);
     const machines::ContactPairCoefficients seed_belt{layout_.belt.seed_restitution,
                                                       layout_.belt.seed_friction,
                                                       layout_.belt.seed_rolling_friction};

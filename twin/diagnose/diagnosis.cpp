@@ -1,5 +1,6 @@
 #include "twin/diagnose/diagnosis.h"
 
+#include "seeds/random.h"
 #include "twin/doe/distributions.h"
 
 #include <algorithm>
@@ -19,12 +20,9 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::uint64_t replicateSeed(std::uint64_t seed, std::size_t condition, int replicate) {
-  // splitmix64 over (seed, condition, replicate): the same streams at every parameter value
-  // (common random numbers), independent across conditions and replicates.
-  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (condition * 1009 + replicate + 1);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
+  // The same streams at every parameter value (common random numbers), independent across
+  // conditions and replicates.
+  return seeds::splitmix64(seed + 0x9e3779b97f4a7c15ULL * (condition * 1009 + replicate));
 }
 
 struct MeanAndSd {

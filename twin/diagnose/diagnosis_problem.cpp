@@ -1,5 +1,6 @@
 #include "twin/diagnose/diagnosis_problem.h"
 
+#include "seeds/random.h"
 #include "twin/diagnose/effect_catalog.h"
 #include "twin/strip_experiment.h"
 #include "twin/throwing_experiment.h"
@@ -116,7 +117,10 @@ std::vector<StripSeedPosition> simulateStripSeeds(const std::string& layout_path
   const StripRunResult result = runStripTwin(layout, experiment.species(), patches,
                                              {.threads = 1, .seed = seed, .progress = {}});
   std::mt19937_64 camera(seed ^ 0xca3e7a0000000001ULL);
-  std::normal_distribution<double> error(0.0, position_error);
+  // seeds::standardNormal, not std::normal_distribution: the same errors with every compiler.
+  const auto error = [position_error](std::mt19937_64& engine) {
+    return position_error * seeds::standardNormal(engine);
+  };
   std::vector<StripSeedPosition> seeds;
   for (const SeedOutcome& outcome : result.seeds) {
     const double row_line = layout.wheel.rows_y.at(static_cast<std::size_t>(outcome.row));

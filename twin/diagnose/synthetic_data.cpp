@@ -1,5 +1,6 @@
 #include "twin/diagnose/synthetic_data.h"
 
+#include "seeds/random.h"
 #include "twin/diagnose/diagnosis_problem.h"
 
 #include <fmt/format.h>
@@ -39,14 +40,15 @@ HiddenEffect drawHiddenEffect(const Candidate& candidate, std::mt19937_64& rando
     hidden.overrides = candidate.overridesAt(1.0);
     return hidden;
   }
-  std::uniform_real_distribution<double> reach(0.4, 1.0);
+  // seeds::uniform01, not the std distributions: the same draws with every compiler.
+  const double reach = 0.4 + 0.6 * seeds::uniform01(random);
   const bool inside = candidate.baseline > candidate.low && candidate.baseline < candidate.high;
   // Inside the range, either side of the baseline; at its edge, towards the far end.
   const bool upper =
-      inside ? std::bernoulli_distribution(0.5)(random)
+      inside ? seeds::uniform01(random) < 0.5
              : candidate.high - candidate.baseline >= candidate.baseline - candidate.low;
   const double end = upper ? candidate.high : candidate.low;
-  hidden.value = candidate.baseline + reach(random) * (end - candidate.baseline);
+  hidden.value = candidate.baseline + reach * (end - candidate.baseline);
   hidden.overrides = candidate.overridesAt(hidden.value);
   return hidden;
 }

@@ -1,5 +1,7 @@
 #include "twin/sweep/grid.h"
 
+#include "seeds/random.h"
+
 #include "soil/bed/fnv_hash.h"
 
 #include "twin/config/config_error.h"
@@ -10,14 +12,9 @@
 
 namespace seedtwin::sweep {
 
-namespace {
+using seeds::splitmix64;
 
-std::uint64_t splitmix64(std::uint64_t value) {
-  value += 0x9e3779b97f4a7c15ULL;
-  value = (value ^ (value >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  value = (value ^ (value >> 27)) * 0x94d049bb133111ebULL;
-  return value ^ (value >> 31);
-}
+namespace {
 
 std::vector<std::string> split(const std::string& text, char separator) {
   std::vector<std::string> parts;
