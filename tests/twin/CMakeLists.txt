@@ -1,6 +1,7 @@
 add_executable(twin_tests
   strip_twin_belt_test.cpp
   rigid_soil_test.cpp
+  strip_twin_soil_effects_test.cpp
   throwing_experiment_test.cpp
   analysis/angle_of_repose_test.cpp
   sweep/grid_file_test.cpp
