@@ -27,3 +27,9 @@ add_custom_target(bench_sweep
 # effect on 2 cores; figures in docs/diagnosis.md).
 add_executable(diagnose_confusion diagnose_confusion.cpp)
 target_link_libraries(diagnose_confusion PRIVATE seedtwin::twin CLI11::CLI11 seedtwin_warnings)
+
+# The strip twin's cost on the DEM soil: the default run against its targets, and time per
+# seed against tray area and seed count (bench/twin_cost.sh; figures in the README).
+add_custom_target(bench_twin
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/twin_cost.sh $<TARGET_FILE:seedtwin>
+  DEPENDS seedtwin USES_TERMINAL VERBATIM)
