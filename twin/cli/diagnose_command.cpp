@@ -32,6 +32,12 @@ struct DiagnoseOptions {
   int replicates = 4;
   int grid_values = 5;
   double position_error_mm = 0.5;
+  // Confirmation of a named cause at a second fidelity (the full twin by default).
+  bool confirm = false;
+  std::string confirm_fidelity = "dem";
+  int confirm_conditions = 2;
+  int confirm_replicates = 2;
+  int confirm_seeds = 6; // strip runs: seeds per pass (seeds.max_count), 0 = all
 };
 
 // The layout the extended model includes: a file on disk by its absolute path, a built-in one
@@ -42,6 +48,48 @@ std::string includableLayout(const std::string& layout, io::OutputSet& output) {
   for (const auto& [name, text] : config::builtInConfigFiles())
     output.stageText(name, std::string(text));
   return layout;
+}
+
+// Runs the named cause again at the confirming fidelity on a few conditions spread over the
+// data (the slowest and fastest belt speed by default) and stores the result in the
+// diagnosis; returns what the report must say about it.
+template <class ProblemAt>
+std::vector<std::string> confirmNamedCause(const DiagnoseOptions& options,
+                                           diagnose::MeasuredKind kind, const ProblemAt& problemAt,
+                                           const diagnose::DiagnosisSettings& screening,
+                                           diagnose::Diagnosis& diagnosis, spdlog::logger& logger) {
+  if (!diagnosis.named) {
+    logger.info("diagnose: no cause is named, so there is nothing to confirm");
+    return {"--confirm: no cause was named, so nothing was confirmed."};
+  }
+  std::vector<std::string> notes;
+  std::vector<std::string> overrides;
+  std::vector<bool> used(diagnosis.observables.size(), true);
+  if (kind == diagnose::MeasuredKind::Strip && options.confirm_seeds > 0) {
+    overrides.push_back(fmt::format("seeds.max_count={}", options.confirm_seeds));
+    // The first N seeds of a pass lie at its start: their mean x is not the pass's.
+    for (std::size_t k = 0; k < used.size(); ++k)
+      if (diagnosis.observables[k].name == "x_mean")
+        used[k] = false;
+    notes.push_back(fmt::format(
+        "The confirmation ran the first {} seeds of each pass (seeds.max_count) to keep the "
+        "{} fidelity affordable, so it does not compare x_mean.",
+        options.confirm_seeds, options.confirm_fidelity));
+  }
+  const diagnose::DiagnosisProblem confirming = problemAt(options.confirm_fidelity, overrides);
+  diagnose::DiagnosisSettings settings = screening;
+  settings.simulated_replicates = options.confirm_replicates;
+  const std::vector<std::size_t> conditions =
+      diagnose::spreadConditions(diagnosis.conditions.size(), options.confirm_conditions);
+  const diagnose::CandidateResult& named = diagnosis.candidates[*diagnosis.named];
+  logger.info("diagnose: confirming {} = {:.4g} at the {} fidelity on {} condition(s), {} "
+              "replicate(s) each",
+              named.candidate.key, named.value, options.confirm_fidelity, conditions.size(),
+              options.confirm_replicates);
+  diagnosis.confirmation = diagnose::confirmCause(
+      diagnosis, named, conditions, used, confirming.simulate, options.confirm_fidelity, settings);
+  diagnosis.simulations += diagnosis.confirmation->simulations;
+  return notes;
 }
 
 int runDiagnose(const DiagnoseOptions& options, CommandContext& context) {
@@ -59,30 +107,35 @@ int runDiagnose(const DiagnoseOptions& options, CommandContext& context) {
     context.logger->warn("{}: {}", options.measured, warning.message);
   }
 
-  diagnose::ProblemSettings problem_settings;
-  problem_settings.layout_path = options.layout.config;
-  problem_settings.layout_overrides = options.layout.overrides;
-  problem_settings.position_error = options.position_error_mm * 1e-3;
-  problem_settings.fidelity = options.fidelity;
-  if (options.fidelity == "dem")
-    problem_settings.patches = [&context](const soil::SoilBedSettings& soil, double depth,
-                                          double patch_size) {
-      return settledSoilPatch(soil, depth, patch_size, defaultCacheFolder(), 1, *context.logger);
-    };
-  diagnose::DiagnosisProblem problem;
-  switch (data.kind) {
-  case diagnose::MeasuredKind::Strip:
-    problem = diagnose::stripProblem(data, problem_settings);
-    break;
-  case diagnose::MeasuredKind::Throwing:
-    problem = diagnose::throwingProblem(data, problem_settings);
-    break;
-  case diagnose::MeasuredKind::Piling:
+  const PatchProvider dem_patches = [&context](const soil::SoilBedSettings& soil, double depth,
+                                               double patch_size) {
+    return settledSoilPatch(soil, depth, patch_size, defaultCacheFolder(), 1, *context.logger);
+  };
+  const auto problemAt = [&](const std::string& fidelity,
+                             const std::vector<std::string>& extra_overrides) {
+    diagnose::ProblemSettings problem_settings;
+    problem_settings.layout_path = options.layout.config;
+    problem_settings.layout_overrides = options.layout.overrides;
+    problem_settings.layout_overrides.insert(problem_settings.layout_overrides.end(),
+                                             extra_overrides.begin(), extra_overrides.end());
+    problem_settings.position_error = options.position_error_mm * 1e-3;
+    problem_settings.fidelity = fidelity;
+    if (fidelity == "dem")
+      problem_settings.patches = dem_patches;
+    switch (data.kind) {
+    case diagnose::MeasuredKind::Strip:
+      return diagnose::stripProblem(data, problem_settings);
+    case diagnose::MeasuredKind::Throwing:
+      return diagnose::throwingProblem(data, problem_settings);
+    case diagnose::MeasuredKind::Piling:
+      break;
+    }
     throw std::invalid_argument(
         "diagnose: piling data cannot be screened yet: one heap costs about 5 CPU minutes at "
         "the only fidelity a heap has (twin/piling_experiment.h); compare heaps with `seedtwin "
         "validate` or calibrate them with `seedtwin calibrate`");
-  }
+  };
+  const diagnose::DiagnosisProblem problem = problemAt(options.fidelity, {});
   for (const std::string& note : problem.notes)
     context.logger->info("{}", note);
 
@@ -105,8 +158,12 @@ int runDiagnose(const DiagnoseOptions& options, CommandContext& context) {
   context.logger->info("diagnosing {} ({} conditions, {} candidate effects) at the {} fidelity",
                        options.measured, problem.conditions.size(), problem.candidates.size(),
                        options.fidelity);
-  const diagnose::Diagnosis diagnosis = diagnose::diagnose(
+  diagnose::Diagnosis diagnosis = diagnose::diagnose(
       problem.observables, problem.conditions, problem.simulate, problem.candidates, settings);
+  std::vector<std::string> confirmation_notes;
+  if (options.confirm)
+    confirmation_notes =
+        confirmNamedCause(options, data.kind, problemAt, settings, diagnosis, *context.logger);
 
   diagnose::ReportContext report;
   report.data_file = options.measured;
@@ -118,6 +175,7 @@ int runDiagnose(const DiagnoseOptions& options, CommandContext& context) {
   report.seed = context.seed;
   report.threads = context.threads;
   report.notes = problem.notes;
+  report.notes.insert(report.notes.end(), confirmation_notes.begin(), confirmation_notes.end());
   report.warnings = warnings;
   if (!diagnosis.named && diagnosis.candidates.size() > 1)
     report.separating_measurement = diagnose::separatingMeasurement(
@@ -175,6 +233,25 @@ void addDiagnoseCommand(CLI::App& app, CommandAction& action) {
                    "Camera position error per coordinate, given to simulated seeds "
                    "(default 0.5)")
       ->check(CLI::NonNegativeNumber);
+  command->add_flag("--confirm", options->confirm,
+                    "Confirm a named cause at a second fidelity (--confirm-fidelity, default the "
+                    "DEM bed) on a few conditions");
+  command
+      ->add_option("--confirm-fidelity", options->confirm_fidelity,
+                   "Soil of the confirming simulations: dem (default) or rigid")
+      ->check(CLI::IsMember({"rigid", "dem"}));
+  command
+      ->add_option("--confirm-conditions", options->confirm_conditions,
+                   "Conditions confirmed, spread over the data, ends first (default 2)")
+      ->check(CLI::Range(1, 1000));
+  command
+      ->add_option("--confirm-replicates", options->confirm_replicates,
+                   "Replicates per condition and model in the confirmation (default 2)")
+      ->check(CLI::Range(2, 100));
+  command
+      ->add_option("--confirm-seeds", options->confirm_seeds,
+                   "Strip data: seeds per simulated pass in the confirmation, 0 = all (default 6)")
+      ->check(CLI::Range(0, 100000));
   command->callback([&action, options] {
     action = [options](CommandContext& context) { return runDiagnose(*options, context); };
   });

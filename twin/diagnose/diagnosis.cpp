@@ -586,4 +586,82 @@ Diagnosis diagnose(const std::vector<Observable>& observables,
   return diagnosis;
 }
 
+std::vector<std::size_t> spreadConditions(std::size_t condition_count, int count) {
+  std::vector<std::size_t> picked;
+  if (condition_count == 0 || count <= 0)
+    return picked;
+  const std::size_t wanted =
+      std::min<std::size_t>(condition_count, static_cast<std::size_t>(count));
+  for (std::size_t i = 0; i < wanted; ++i) {
+    const std::size_t index =
+        wanted == 1 ? 0 : (i * (condition_count - 1) + (wanted - 1) / 2) / (wanted - 1);
+    if (picked.empty() || picked.back() != index)
+      picked.push_back(index);
+  }
+  return picked;
+}
+
+Confirmation confirmCause(const Diagnosis& diagnosis, const CandidateResult& cause,
+                          const std::vector<std::size_t>& conditions,
+                          const std::vector<bool>& observables_used,
+                          const ReplicateSimulator& simulate, const std::string& fidelity,
+                          const DiagnosisSettings& settings) {
+  const std::size_t observable_count = diagnosis.observables.size();
+  // The subset, with the observables not compared blanked out (their z is then NaN and
+  // leaves chi^2 alone).
+  std::vector<Condition> subset;
+  for (std::size_t c : conditions) {
+    Condition condition = diagnosis.conditions.at(c);
+    for (std::vector<double>& row : condition.measured)
+      for (std::size_t k = 0; k < observable_count; ++k)
+        if (!observables_used.at(k))
+          row.at(k) = kNaN;
+    subset.push_back(std::move(condition));
+  }
+  // A fresh sample: run seeds come from the position in the subset, not the screening's.
+  const ReplicateSimulator on_subset =
+      [&](std::size_t index, const std::vector<std::string>& overrides, std::uint64_t seed) {
+        return simulate(conditions.at(index), overrides, seed);
+      };
+  Engine engine(diagnosis.observables, subset, on_subset, settings);
+  engine.setPlannedRuns(2 * subset.size() *
+                        static_cast<std::size_t>(settings.simulated_replicates));
+  const std::vector<SimulatedValue> values = engine.simulateValues(
+      {cause.candidate.baseline, cause.value}, {{}, cause.candidate.overridesAt(cause.value)});
+
+  Confirmation confirmation;
+  confirmation.fidelity = fidelity;
+  confirmation.conditions = conditions;
+  confirmation.observables_used = observables_used;
+  confirmation.simulations = engine.runsMade();
+  const auto remapped = [&](std::vector<Comparison> rows) {
+    for (Comparison& row : rows)
+      row.condition = conditions.at(row.condition);
+    return rows;
+  };
+  const auto rmsErrors = [&](const std::vector<Comparison>& rows) {
+    std::vector<double> sum(observable_count, 0.0);
+    std::vector<int> count(observable_count, 0);
+    for (const Comparison& row : rows)
+      if (std::isfinite(row.measured_mean) && std::isfinite(row.simulated_mean)) {
+        const double difference = row.measured_mean - row.simulated_mean;
+        sum[row.observable] += difference * difference;
+        ++count[row.observable];
+      }
+    std::vector<double> error(observable_count, kNaN);
+    for (std::size_t k = 0; k < observable_count; ++k)
+      if (count[k] > 0 && observables_used[k])
+        error[k] = std::sqrt(sum[k] / count[k]);
+    return error;
+  };
+  confirmation.baseline = remapped(values[0].comparisons);
+  confirmation.extended = remapped(values[1].comparisons);
+  confirmation.baseline_chi2 = values[0].chi2;
+  confirmation.extended_chi2 = values[1].chi2;
+  confirmation.baseline_error = rmsErrors(confirmation.baseline);
+  confirmation.extended_error = rmsErrors(confirmation.extended);
+  confirmation.confirmed = confirmation.extended_chi2 < confirmation.baseline_chi2;
+  return confirmation;
+}
+
 } // namespace seedtwin::diagnose

@@ -140,6 +140,26 @@ struct CandidateResult {
   std::vector<Comparison> comparisons; // at the fitted value (nearest simulated grid value)
 };
 
+// The named cause checked at a second fidelity (issue "Diagnose", cost: screen fast, "the full
+// twin to confirm the winner"): the baseline and the fitted value are simulated with that
+// fidelity's simulator at a subset of the conditions and compared with the measured data as
+// in the screening (two passes, floored variances). The cause is confirmed when the extended
+// model's chi^2 is below the baseline's at that fidelity; the errors are the RMS over the
+// conditions of measured minus simulated mean, per observable.
+struct Confirmation {
+  std::string fidelity;                // of the confirming simulations ("dem")
+  std::vector<std::size_t> conditions; // indices into Diagnosis::conditions
+  std::vector<bool> observables_used;  // per observable; the rest are not compared
+  std::vector<Comparison> baseline;    // condition indices refer to Diagnosis::conditions
+  std::vector<Comparison> extended;
+  double baseline_chi2 = 0.0;
+  double extended_chi2 = 0.0;
+  std::vector<double> baseline_error; // per observable, SI; NaN where not used
+  std::vector<double> extended_error;
+  bool confirmed = false;
+  std::size_t simulations = 0;
+};
+
 struct Diagnosis {
   std::vector<Observable> observables;
   std::vector<Condition> conditions;
@@ -147,11 +167,21 @@ struct Diagnosis {
   double baseline_chi2 = 0.0;
   std::vector<double> baseline_heldout_error; // per observable, SI
   double baseline_heldout_chi2 = 0.0;
-  std::vector<CandidateResult> candidates; // best score first
-  std::optional<std::size_t> named;        // index into candidates
-  std::string verdict;                     // one paragraph: the cause, or why none is named
-  std::size_t simulations = 0;             // replicate runs made
+  std::vector<CandidateResult> candidates;  // best score first
+  std::optional<std::size_t> named;         // index into candidates
+  std::string verdict;                      // one paragraph: the cause, or why none is named
+  std::size_t simulations = 0;              // replicate runs made
+  std::optional<Confirmation> confirmation; // of the named cause, when asked for
 };
+
+// Up to `count` conditions spread evenly over the list, first and last included.
+std::vector<std::size_t> spreadConditions(std::size_t condition_count, int count);
+
+Confirmation confirmCause(const Diagnosis& diagnosis, const CandidateResult& cause,
+                          const std::vector<std::size_t>& conditions,
+                          const std::vector<bool>& observables_used,
+                          const ReplicateSimulator& simulate, const std::string& fidelity,
+                          const DiagnosisSettings& settings);
 
 Diagnosis diagnose(const std::vector<Observable>& observables,
                    const std::vector<Condition>& conditions, const ReplicateSimulator& simulate,

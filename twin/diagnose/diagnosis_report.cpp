@@ -228,6 +228,32 @@ std::string diagnosisMarkdown(const Diagnosis& diagnosis, const ReportContext& c
           baseline > 0.0 ? fmt::format("{:.0f} %", 100.0 * (baseline - extended) / baseline) : "-");
     }
   }
+  if (const std::optional<Confirmation>& confirmation = diagnosis.confirmation) {
+    md += fmt::format("\n## 5. Confirmation at the {} fidelity\n\n", confirmation->fidelity);
+    std::string labels;
+    for (std::size_t c : confirmation->conditions)
+      labels += (labels.empty() ? "" : ", ") + diagnosis.conditions[c].label;
+    md += fmt::format(
+        "{} at its fitted value against the baseline, both simulated again at the {} fidelity "
+        "({} runs) at {}: chi^2 {:.1f} (extended) against {:.1f} (baseline). **{}**\n\n"
+        "| observable | baseline error | extended error | gain fraction |\n|---|---|---|---|\n",
+        reportedCandidate(diagnosis)->candidate.effect, confirmation->fidelity,
+        confirmation->simulations, labels, confirmation->extended_chi2, confirmation->baseline_chi2,
+        confirmation->confirmed ? "Confirmed: the extended model agrees better there too."
+                                : "Not confirmed: at this fidelity the effect does not improve "
+                                  "the agreement, so the screening's cause is in doubt.");
+    for (std::size_t k = 0; k < diagnosis.observables.size(); ++k) {
+      if (!confirmation->observables_used[k])
+        continue;
+      const Observable& observable = diagnosis.observables[k];
+      const double baseline = shown(observable, confirmation->baseline_error[k]);
+      const double extended = shown(observable, confirmation->extended_error[k]);
+      md += fmt::format(
+          "| {} ({}) | {} | {} | {} |\n", observable.name, observable.unit, cell(baseline),
+          cell(extended),
+          baseline > 0.0 ? fmt::format("{:.0f} %", 100.0 * (baseline - extended) / baseline) : "-");
+    }
+  }
   return md;
 }
 
@@ -272,6 +298,25 @@ std::string diagnosisJson(const Diagnosis& diagnosis, const ReportContext& conte
     json += "  \"gain\": " + gainJson(diagnosis, named) + ",\n";
   } else {
     json += "  \"named_cause\": null,\n  \"gain\": null,\n";
+  }
+  if (const std::optional<Confirmation>& confirmation = diagnosis.confirmation) {
+    std::string conditions;
+    for (std::size_t c : confirmation->conditions)
+      conditions += (conditions.empty() ? "" : ", ") + jsonString(diagnosis.conditions[c].label);
+    json += fmt::format(
+        "  \"confirmation\": {{\n    \"fidelity\": {},\n    \"conditions\": [{}],\n    "
+        "\"simulations\": {},\n    \"baseline_chi2\": {},\n    \"extended_chi2\": {},\n    "
+        "\"baseline_error\": {},\n    \"extended_error\": {},\n    \"confirmed\": {},\n    "
+        "\"baseline\": {},\n    \"extended\": {}\n  }},\n",
+        jsonString(confirmation->fidelity), conditions, confirmation->simulations,
+        jsonNumber(confirmation->baseline_chi2), jsonNumber(confirmation->extended_chi2),
+        heldoutJson(diagnosis.observables, confirmation->baseline_error),
+        heldoutJson(diagnosis.observables, confirmation->extended_error),
+        confirmation->confirmed ? "true" : "false",
+        comparisonsJson(diagnosis, confirmation->baseline),
+        comparisonsJson(diagnosis, confirmation->extended));
+  } else {
+    json += "  \"confirmation\": null,\n";
   }
   json += fmt::format("  \"verdict\": {}\n}}\n", jsonString(diagnosis.verdict));
   return json;

@@ -97,11 +97,16 @@ DiagnosisSettings fakeSettings() {
   return settings;
 }
 
+// Data with the shift hidden at 0.3, diagnosed over the shift and the spread.
+Diagnosis diagnoseHiddenShift(const FakeBench& bench) {
+  return diagnose(fakeObservables(), bench.measure(0.3, 0.0), bench.simulator(),
+                  {fakeCandidate("shift", -1.0, 1.0), fakeCandidate("spread", 0.0, 1.0)},
+                  fakeSettings());
+}
+
 TEST(Diagnose, NamesTheHiddenEffectAndRecoversItsParameter) {
   const FakeBench bench;
-  const Diagnosis diagnosis = diagnose(
-      fakeObservables(), bench.measure(0.3, 0.0), bench.simulator(),
-      {fakeCandidate("shift", -1.0, 1.0), fakeCandidate("spread", 0.0, 1.0)}, fakeSettings());
+  const Diagnosis diagnosis = diagnoseHiddenShift(bench);
   ASSERT_TRUE(diagnosis.named.has_value()) << diagnosis.verdict;
   const CandidateResult& named = diagnosis.candidates[*diagnosis.named];
   EXPECT_EQ(named.candidate.effect, "shift");
@@ -133,6 +138,46 @@ TEST(Diagnose, IndistinguishableEffectsAreNotToldApart) {
   EXPECT_NE(diagnosis.verdict.find("twin_a"), std::string::npos) << diagnosis.verdict;
   EXPECT_NE(diagnosis.verdict.find("twin_b"), std::string::npos) << diagnosis.verdict;
   EXPECT_GT(diagnosis.candidates[0].score, 10.0); // both explain the data well
+}
+
+TEST(SpreadConditions, TakesTheEndsAndSpacesTheRest) {
+  EXPECT_EQ(spreadConditions(5, 2), (std::vector<std::size_t>{0, 4}));
+  EXPECT_EQ(spreadConditions(5, 3), (std::vector<std::size_t>{0, 2, 4}));
+  EXPECT_EQ(spreadConditions(2, 5), (std::vector<std::size_t>{0, 1}));
+  EXPECT_EQ(spreadConditions(4, 1), (std::vector<std::size_t>{0}));
+}
+
+// The confirming fidelity is a second simulator: where it carries the named effect the same
+// way, the extended model wins there too; where the effect does nothing at that fidelity (an
+// artefact of the screening), the extended model is no better and the cause is not confirmed.
+TEST(ConfirmCause, ConfirmsAnEffectTheSecondFidelityShares) {
+  const FakeBench bench;
+  const Diagnosis diagnosis = diagnoseHiddenShift(bench);
+  ASSERT_TRUE(diagnosis.named.has_value()) << diagnosis.verdict;
+  const CandidateResult& named = diagnosis.candidates[*diagnosis.named];
+  const std::vector<std::size_t> ends = spreadConditions(diagnosis.conditions.size(), 2);
+
+  const Confirmation shared = confirmCause(diagnosis, named, ends, {true, false}, bench.simulator(),
+                                           "second", fakeSettings());
+  EXPECT_TRUE(shared.confirmed);
+  EXPECT_LT(shared.extended_chi2, shared.baseline_chi2);
+  // At 1.5 m/s the baseline misses the level by 0.3 x 1.5 = 0.45; the extended model by noise.
+  EXPECT_GT(shared.baseline_error[0], 0.25);
+  EXPECT_LT(shared.extended_error[0], 0.15);
+  EXPECT_TRUE(std::isnan(shared.baseline_error[1])); // not compared
+  EXPECT_EQ(shared.simulations,
+            2u * ends.size() * static_cast<std::size_t>(fakeSettings().simulated_replicates));
+  for (const Comparison& row : shared.baseline)
+    EXPECT_TRUE(row.condition == ends.front() || row.condition == ends.back());
+
+  const ReplicateSimulator without_the_effect =
+      [&bench](std::size_t c, const std::vector<std::string>&, std::uint64_t seed) {
+        return bench.replicate(bench.speeds[c], 0.0, 0.0, seed);
+      };
+  const Confirmation artefact = confirmCause(diagnosis, named, ends, {true, true},
+                                             without_the_effect, "second", fakeSettings());
+  EXPECT_FALSE(artefact.confirmed);
+  EXPECT_EQ(artefact.extended_chi2, artefact.baseline_chi2);
 }
 
 TEST(Diagnose, SameSeedSameResultAtAnyThreadCount) {

@@ -21,6 +21,8 @@ namespace {
 struct Trial {
   HiddenEffect hidden;
   Diagnosis diagnosis;
+  DiagnosisProblem problem;
+  DiagnosisSettings settings;
 };
 
 Trial diagnoseHidden(const std::string& effect, std::uint64_t seed) {
@@ -44,8 +46,9 @@ Trial diagnoseHidden(const std::string& effect, std::uint64_t seed) {
   ProblemSettings problem_settings;
   problem_settings.layout_path = synthetic.layout_path;
   problem_settings.layout_overrides = {"seeds.max_count=20"};
-  const DiagnosisProblem problem = stripProblem(data, problem_settings);
-  DiagnosisSettings settings;
+  trial.problem = stripProblem(data, problem_settings);
+  const DiagnosisProblem& problem = trial.problem;
+  DiagnosisSettings& settings = trial.settings;
   settings.simulated_replicates = 3;
   settings.grid_values = 5;
   settings.refine_values = 4;
@@ -76,7 +79,29 @@ void expectNamed(const Trial& trial, const std::string& effect) {
 }
 
 TEST(StripDiagnosis, FindsAHiddenLateralReleaseVelocity) {
-  expectNamed(diagnoseHidden("lateral_release_velocity", 11), "lateral_release_velocity");
+  const Trial trial = diagnoseHidden("lateral_release_velocity", 11);
+  expectNamed(trial, "lateral_release_velocity");
+  // Confirmed on a fresh sample (new run seeds) at the slowest and fastest speed: the lateral
+  // SD, which the effect widens, is predicted better by the extended model. (`diagnose
+  // --confirm` does the same at the DEM fidelity; here the screening's own fidelity keeps the
+  // test at seconds.)
+  ASSERT_TRUE(trial.diagnosis.named.has_value());
+  DiagnosisSettings fresh = trial.settings;
+  fresh.seed += 7777;
+  const Confirmation confirmation =
+      confirmCause(trial.diagnosis, trial.diagnosis.candidates[*trial.diagnosis.named],
+                   spreadConditions(trial.diagnosis.conditions.size(), 2),
+                   std::vector<bool>(trial.diagnosis.observables.size(), true),
+                   trial.problem.simulate, "rigid", fresh);
+  EXPECT_TRUE(confirmation.confirmed);
+  EXPECT_LT(confirmation.extended_chi2, confirmation.baseline_chi2);
+  const auto lateral_sd =
+      std::find_if(trial.diagnosis.observables.begin(), trial.diagnosis.observables.end(),
+                   [](const Observable& observable) { return observable.name == "lateral_sd"; });
+  const auto k = static_cast<std::size_t>(lateral_sd - trial.diagnosis.observables.begin());
+  std::cout << "confirmation: lateral SD error " << confirmation.baseline_error[k] * 1e3
+            << " mm (baseline), " << confirmation.extended_error[k] * 1e3 << " mm (extended)\n";
+  EXPECT_LT(confirmation.extended_error[k], 0.5 * confirmation.baseline_error[k]);
 }
 
 TEST(StripDiagnosis, FindsAHiddenTrayCrossSlope) {
