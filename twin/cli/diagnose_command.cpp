@@ -86,9 +86,23 @@ std::vector<std::string> confirmNamedCause(const DiagnoseOptions& options,
               "replicate(s) each",
               named.candidate.key, named.value, options.confirm_fidelity, conditions.size(),
               options.confirm_replicates);
-  diagnosis.confirmation = diagnose::confirmCause(
-      diagnosis, named, conditions, used, confirming.simulate, options.confirm_fidelity, settings);
-  diagnosis.simulations += diagnosis.confirmation->simulations;
+  // A confirming run that stops (a health check of the DEM bed, say) must not cost the
+  // screening's results: the report says what stopped it.
+  try {
+    diagnosis.confirmation =
+        diagnose::confirmCause(diagnosis, named, conditions, used, confirming.simulate,
+                               options.confirm_fidelity, settings);
+    diagnosis.simulations += diagnosis.confirmation->simulations;
+  } catch (const std::exception& error) {
+    logger.error("diagnose: the confirmation at the {} fidelity stopped: {}",
+                 options.confirm_fidelity, error.what());
+    diagnose::Confirmation failed;
+    failed.fidelity = options.confirm_fidelity;
+    failed.conditions = conditions;
+    failed.observables_used = used;
+    failed.failure = error.what();
+    diagnosis.confirmation = failed;
+  }
   return notes;
 }
 

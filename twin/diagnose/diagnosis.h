@@ -158,6 +158,7 @@ struct Confirmation {
   std::vector<double> extended_error;
   bool confirmed = false;
   std::size_t simulations = 0;
+  std::string failure; // why the confirming simulations stopped; empty when they ran
 };
 
 struct Diagnosis {

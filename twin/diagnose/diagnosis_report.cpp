@@ -233,6 +233,12 @@ std::string diagnosisMarkdown(const Diagnosis& diagnosis, const ReportContext& c
     std::string labels;
     for (std::size_t c : confirmation->conditions)
       labels += (labels.empty() ? "" : ", ") + diagnosis.conditions[c].label;
+    if (!confirmation->failure.empty()) {
+      md += fmt::format("The confirming simulations at {} stopped, so the cause is **not "
+                        "confirmed**: {}\n",
+                        labels, confirmation->failure);
+      return md;
+    }
     md += fmt::format(
         "{} at its fitted value against the baseline, both simulated again at the {} fidelity "
         "({} runs) at {}: chi^2 {:.1f} (extended) against {:.1f} (baseline). **{}**\n\n"
@@ -307,12 +313,13 @@ std::string diagnosisJson(const Diagnosis& diagnosis, const ReportContext& conte
         "  \"confirmation\": {{\n    \"fidelity\": {},\n    \"conditions\": [{}],\n    "
         "\"simulations\": {},\n    \"baseline_chi2\": {},\n    \"extended_chi2\": {},\n    "
         "\"baseline_error\": {},\n    \"extended_error\": {},\n    \"confirmed\": {},\n    "
-        "\"baseline\": {},\n    \"extended\": {}\n  }},\n",
+        "\"failure\": {},\n    \"baseline\": {},\n    \"extended\": {}\n  }},\n",
         jsonString(confirmation->fidelity), conditions, confirmation->simulations,
         jsonNumber(confirmation->baseline_chi2), jsonNumber(confirmation->extended_chi2),
         heldoutJson(diagnosis.observables, confirmation->baseline_error),
         heldoutJson(diagnosis.observables, confirmation->extended_error),
         confirmation->confirmed ? "true" : "false",
+        confirmation->failure.empty() ? "null" : jsonString(confirmation->failure),
         comparisonsJson(diagnosis, confirmation->baseline),
         comparisonsJson(diagnosis, confirmation->extended));
   } else {
