@@ -4,6 +4,7 @@ add_library(seedtwin_machines STATIC
   belt_motion.cpp
   height_field.cpp
   loading_box.cpp
+  cell_wheel.cpp
   metering_wheel.cpp
   rigid_world.cpp
   soil_tray.cpp

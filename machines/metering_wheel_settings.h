@@ -17,6 +17,27 @@ enum class WheelMode {
 // the belt; zero-relative-velocity planters release with it.
 enum class ReleaseDirection { AgainstBelt, WithBelt };
 
+// The cell wheel's solid geometry in geometric mode (machines/cell_wheel.h). The paper gives
+// only the release radius and speed; these sizes are ours, chosen to hold the paper's
+// soybeans (L x W x T about 7.4 x 7.1 x 6.6 mm, up to about 10 % larger) in 24 cells of a
+// 33.4 mm wheel: the cells are 8.7 mm apart at the release radius, so the fins must be thin.
+struct GeometricWheelSettings {
+  double fin_thickness = 0.8e-3; // m, tangential thickness of the radial fins between cells
+  double cell_width = 10.0e-3;   // m, axial width of a cell between the two side discs
+  // Radial room between the pocket floor (hub) and a seed lying on the guard, so the seed
+  // rides on the guard, not wedged between hub and guard.
+  double radial_play = 1.0e-3;   // m
+  double guard_gap = 0.5e-3;     // m, between the fin tips and the guard
+  double guard_thickness = 1e-3; // m
+  // A seed is put into its cell this far (in wheel angle) before the guard ends, at rest in
+  // the cell, and rides the rest of the way under gravity.
+  double spawn_lead = std::numbers::pi / 2.4; // rad (75 degrees)
+  // Time step while a seed rides in a cell. A cell moves 7 um per 1e-4 s step; the flight
+  // step suffices: 1e-4 s and 2.5e-5 s give mean release velocities within 1 % of each
+  // other (tests/twin/cell_wheel_ride_test.cpp, 6 SN42 seeds), at a quarter of the cost.
+  double cell_step = 1.0e-4; // s
+};
+
 struct MeteringWheelSettings {
   WheelMode mode = WheelMode::Kinematic;
   // 20 r/min and 0.07 m/s linear speed (paper 5.4) imply a 33.4 mm release radius.
@@ -34,6 +55,7 @@ struct MeteringWheelSettings {
   // Lateral positions of the row lines (one wheel per row), across travel. The paper's
   // Figure 18 shows two rows.
   std::vector<double> rows_y = {-0.1, 0.1}; // m
+  GeometricWheelSettings geometric;
 };
 
 } // namespace seedtwin::machines

@@ -36,6 +36,8 @@ SurfacePairMapping mapSeedAndSurface(const ContactPairCoefficients& seed_seed,
 
 namespace {
 
+constexpr double kMachinePartMargin = 5.0e-5; // m
+
 btVector3 toBullet(const Eigen::Vector3d& v) {
   return {v.x(), v.y(), v.z()};
 }
@@ -176,6 +178,64 @@ void RigidWorld::moveKinematic(KinematicHandle box, const Eigen::Vector3d& centr
   motion.getWorldTransform(pose);
   pose.setOrigin(toBullet(centre));
   motion.setWorldTransform(pose);
+}
+
+KinematicHandle RigidWorld::addKinematicCompound(const std::vector<CompoundPart>& parts,
+                                                 const Eigen::Vector3d& origin,
+                                                 const Eigen::Quaterniond& orientation,
+                                                 const BulletMaterial& material) {
+  assert(!parts.empty());
+  auto compound = std::make_unique<btCompoundShape>(true);
+  for (const CompoundPart& part : parts) {
+    std::unique_ptr<btCollisionShape> child;
+    if (part.shape == PartShape::Box)
+      child = std::make_unique<btBoxShape>(toBullet(part.half_extents));
+    else
+      child = std::make_unique<btCylinderShape>(toBullet(part.half_extents));
+    // Bullet keeps a convex part's surface at its extents and rounds its edges with the
+    // collision margin (by default a tenth of the smallest half extent here). A 0.05 mm
+    // margin keeps the guard's end and the fin tips sharp at the seed's millimetre scale.
+    child->setMargin(kMachinePartMargin);
+    compound->addChildShape(btTransform(toBullet(part.orientation), toBullet(part.centre)),
+                            child.get());
+    impl_->shapes.push_back(std::move(child));
+  }
+  auto motion =
+      std::make_unique<btDefaultMotionState>(btTransform(toBullet(orientation), toBullet(origin)));
+  btRigidBody::btRigidBodyConstructionInfo info(0.0, motion.get(), compound.get());
+  auto body = std::make_unique<btRigidBody>(info);
+  applyMaterial(*body, material);
+  body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+  body->setActivationState(DISABLE_DEACTIVATION);
+  impl_->world.addRigidBody(body.get());
+  impl_->kinematic_bodies.push_back(body.get());
+  impl_->kinematic_motions.push_back(std::move(motion));
+  impl_->shapes.push_back(std::move(compound));
+  impl_->static_bodies.push_back(std::move(body));
+  return static_cast<KinematicHandle>(impl_->kinematic_bodies.size() - 1);
+}
+
+void RigidWorld::moveKinematic(KinematicHandle body, const Eigen::Vector3d& origin,
+                               const Eigen::Quaterniond& orientation) {
+  impl_->kinematic_motions[static_cast<size_t>(body)]->setWorldTransform(
+      btTransform(toBullet(orientation), toBullet(origin)));
+}
+
+bool RigidWorld::touches(BodyHandle seed, KinematicHandle body) const {
+  const btCollisionObject* seed_object = impl_->seeds[static_cast<size_t>(seed)].get();
+  const btCollisionObject* machine = impl_->kinematic_bodies[static_cast<size_t>(body)];
+  const btCollisionDispatcher& dispatcher = impl_->dispatcher;
+  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
+    const bool pair = (manifold->getBody0() == seed_object && manifold->getBody1() == machine) ||
+                      (manifold->getBody0() == machine && manifold->getBody1() == seed_object);
+    if (!pair)
+      continue;
+    for (int p = 0; p < manifold->getNumContacts(); ++p)
+      if (manifold->getContactPoint(p).getDistance() <= 0.0)
+        return true;
+  }
+  return false;
 }
 
 BodyHandle RigidWorld::addSeed(const SeedBodyDescription& description) {

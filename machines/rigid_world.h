@@ -72,6 +72,19 @@ struct SeedBodyDescription {
 using BodyHandle = int;
 using KinematicHandle = int;
 
+// One solid part of a kinematic compound body (the cell wheel's hub, fins and side discs, the
+// guard's segments), posed in the compound's own frame.
+enum class PartShape {
+  Box,      // half_extents along the part's x, y, z
+  CylinderY // a cylinder about the part's y axis: radius half_extents.x, half length .y
+};
+struct CompoundPart {
+  PartShape shape = PartShape::Box;
+  Eigen::Vector3d half_extents = Eigen::Vector3d::Zero(); // m
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();       // m, in the compound's frame
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+};
+
 struct RigidWorldSettings {
   Eigen::Vector3d gravity{0.0, 0.0, -9.81}; // m/s^2
   int solver_iterations = 20;
@@ -104,6 +117,20 @@ public:
                                   const BulletMaterial& material);
   // The box's centre for the end of the next step.
   void moveKinematic(KinematicHandle box, const Eigen::Vector3d& centre);
+  // A rigid assembly of parts moved by the machine (the cell wheel, its guard): infinite
+  // mass, pose given for the end of each step; Bullet takes its linear and angular velocity
+  // from the pose change over the step, so a contact feels the part's surface velocity
+  // v + omega x r.
+  KinematicHandle addKinematicCompound(const std::vector<CompoundPart>& parts,
+                                       const Eigen::Vector3d& origin,
+                                       const Eigen::Quaterniond& orientation,
+                                       const BulletMaterial& material);
+  // The body's origin and orientation for the end of the next step.
+  void moveKinematic(KinematicHandle body, const Eigen::Vector3d& origin,
+                     const Eigen::Quaterniond& orientation);
+  // True when the seed touched the kinematic body (a contact point at zero or negative
+  // distance) in the last step's collision detection.
+  bool touches(BodyHandle seed, KinematicHandle body) const;
 
   BodyHandle addSeed(const SeedBodyDescription& description);
   // Takes a body out of the dynamics (it rests, or is handed to another solver) and back.

@@ -68,6 +68,7 @@ add_library(seedtwin_twin STATIC
   doe/response_table.cpp
   doe/robustness.cpp
   io/output_set.cpp
+  io/vtk_files.cpp
   plots/cairo_output.cpp
   plots/chart.cpp
   plots/doe_charts.cpp
@@ -76,6 +77,7 @@ add_library(seedtwin_twin STATIC
   progress.cpp
   variety_file.cpp
   piling_experiment.cpp
+  cell_wheel_ride.cpp
   seed_body.cpp
   soil_patch_cache.cpp
   strip_experiment.cpp

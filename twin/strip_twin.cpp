@@ -1,8 +1,10 @@
 #include "twin/strip_twin.h"
 
+#include "twin/cell_wheel_ride.h"
 #include "twin/rigid_soil.h"
 #include "twin/seed_body.h"
 
+#include "machines/cell_wheel.h"
 #include "machines/height_field.h"
 #include "machines/metering_wheel.h"
 #include "machines/rigid_world.h"
@@ -44,6 +46,7 @@ struct TrackedSeed {
   Vector3d soil_torque = Vector3d::Zero();
   double impact_height = 0.0; // m, centre of mass at first touch
   std::optional<double> slow_since;
+  CellRide cell_ride; // geometric wheel (twin/cell_wheel_ride.h)
 };
 
 double lowestPoint(const SeedBody& body, const machines::RigidBodyState& state) {
@@ -64,20 +67,20 @@ Vector2d ballisticLanding(const machines::SeedRelease& release, double drop, dou
 class StripTwin {
 public:
   StripTwin(const Layout& layout, const SeedSpecies& species, const std::vector<PlannedSeed>& plan,
-            const PatchProvider& patch_provider, const TwinRunOptions& options)
-      : layout_(layout), species_(species), options_(options),
+            const PatchProvider& patch_provider, const TwinRunOptions& options,
+            const SnapshotSink& snapshots)
+      : layout_(layout), species_(species), options_(options), snapshots_(snapshots),
         on_soil_(layout.belt.surface == machines::BeltSurface::TrayOnBelt),
         rigid_soil_(on_soil_ && layout.tray.soil_model == machines::SoilModel::Rigid),
         gravity_(on_soil_ ? machines::trayGravity(layout.tray, layout.effects)
                           : Vector3d(0.0, 0.0, -9.81)),
         belt_(machines::BeltMotion::from(layout.belt.speed, layout.effects.belt_speed_ripple)),
         world_(machines::RigidWorldSettings{.gravity = gravity_}) {
-    if (layout.wheel.mode == machines::WheelMode::Geometric)
-      throw std::invalid_argument(
-          "wheel.mode: geometric is not available yet; use wheel.mode: kinematic");
     applySeedSoilEffects();
     trackSeeds(plan);
     buildSurfaces(patch_provider);
+    if (layout.wheel.mode == machines::WheelMode::Geometric)
+      buildCellWheels();
   }
 
   StripRunResult run() {
@@ -85,6 +88,8 @@ public:
     StepContext context;
     while (!finished(context.time)) {
       context.dt = anySeedIn(SeedPhase::Soil) ? dem_step_ : layout_.run.flight_step;
+      if (anySeedIn(SeedPhase::Cell))
+        context.dt = std::min(context.dt, layout_.wheel.geometric.cell_step);
       step(context);
       context.time += context.dt;
       ++context.step;
@@ -93,7 +98,8 @@ public:
     }
     StripRunResult result;
     for (TrackedSeed& seed : seeds_) {
-      if (seed.phase == SeedPhase::Flight || seed.phase == SeedPhase::Soil)
+      if (seed.phase == SeedPhase::Cell || seed.phase == SeedPhase::Flight ||
+          seed.phase == SeedPhase::Soil)
         recordFinalState(seed, world_.state(seed.handle), context.time);
       result.seeds.push_back(seed.outcome);
     }
@@ -113,9 +119,11 @@ private:
     releaseDueSeeds(context);
     applyWrenchesToBullet(context);
     world_.step(context.dt);
+    releaseSeedsLeavingTheirCells(context);
     handOverSeedsNearTheSoil(context);
     stepSoilAndCouple(context);
     recordEvents(context);
+    takeSnapshotIfDue();
   }
 
   // --- set-up ------------------------------------------------------------------------------
@@ -140,6 +148,7 @@ private:
       seed.outcome.seed_id = static_cast<int>(i);
       seed.outcome.row = plan[i].release.row;
       seed.outcome.release_time = plan[i].release.time;
+      seed.outcome.release_position = plan[i].release.position;
       seed.outcome.release_velocity = plan[i].release.velocity;
       seed.outcome.release_spin = plan[i].release.angular_velocity;
       seed.outcome.length = seed.body.axes.length;
@@ -227,6 +236,10 @@ private:
   // --- phase 1: machine kinematics ----------------------------------------------------------
 
   void releaseDueSeeds(const StepContext& context) {
+    if (cell_wheel_ride_) {
+      putSeedsIntoTheirCells(context);
+      return;
+    }
     for (TrackedSeed& seed : seeds_) {
       if (seed.phase != SeedPhase::Waiting || seed.release.time > context.time)
         continue;
@@ -243,12 +256,66 @@ private:
     }
   }
 
+  // Geometric wheel (twin/cell_wheel_ride.h): the wheels turn, and each seed is put into its
+  // cell a spawn lead before the guard's end; it is released by its contacts, after Bullet.
+  void buildCellWheels() {
+    const machines::EffectsSettings& effects = layout_.effects;
+    if (effects.release_jitter.enabled || effects.lateral_release_velocity.enabled ||
+        effects.release_spin.enabled)
+      throw std::invalid_argument(
+          "effects.release_jitter, lateral_release_velocity and release_spin act on the "
+          "kinematic wheel's release; with wheel.mode: geometric the release comes out of the "
+          "cell contacts: disable them or use wheel.mode: kinematic");
+    const double seed_radius = seeds_.empty() ? 3.5e-3 : seeds_.front().body.equivalent_radius;
+    const machines::ContactPairCoefficients seed_machine{layout_.belt.seed_restitution,
+                                                         layout_.belt.seed_friction,
+                                                         layout_.belt.seed_rolling_friction};
+    const machines::SurfacePairMapping wheel_materials = machines::mapSeedAndSurface(
+        contactCoefficients(species_.seed_seed), seed_machine, seed_radius);
+    cell_wheel_ride_.emplace(world_, layout_.wheel,
+                             machines::WheelTrack{belt_, layout_.belt.tray_entry_time},
+                             species_.variety.width, wheel_materials.surface);
+  }
+
+  void putSeedsIntoTheirCells(const StepContext& context) {
+    cell_wheel_ride_->moveTo(world_, context.time + context.dt);
+    for (TrackedSeed& seed : seeds_) {
+      if (seed.phase != SeedPhase::Waiting ||
+          cell_wheel_ride_->entryTime(seed.release) > context.time)
+        continue;
+      const machines::RigidBodyState seated =
+          cell_wheel_ride_->seat(seed.body, seed.release, context.time);
+      seed.handle = world_.addSeed(bulletSeed(seed.body, materials_.seed, seated));
+      seed.phase = SeedPhase::Cell;
+    }
+  }
+
+  void releaseSeedsLeavingTheirCells(const StepContext& context) {
+    if (!cell_wheel_ride_)
+      return;
+    for (TrackedSeed& seed : seeds_) {
+      if (seed.phase != SeedPhase::Cell)
+        continue;
+      const std::optional<CellRelease> release =
+          cell_wheel_ride_->follow(world_, seed.handle, seed.body, seed.release.row, seed.cell_ride,
+                                   context.time + context.dt);
+      if (!release)
+        continue;
+      seed.outcome.release_time = release->time;
+      seed.outcome.release_position = release->state.position;
+      seed.outcome.release_velocity = release->state.velocity;
+      seed.outcome.release_spin = release->state.angular_velocity;
+      seed.phase = SeedPhase::Flight;
+    }
+  }
+
   // --- phase 2: forces for Bullet -----------------------------------------------------------
 
   void applyWrenchesToBullet(const StepContext& context) {
     const machines::EffectsSettings& effects = layout_.effects;
     for (TrackedSeed& seed : seeds_) {
-      if (seed.phase != SeedPhase::Flight && seed.phase != SeedPhase::Soil)
+      if (seed.phase != SeedPhase::Cell && seed.phase != SeedPhase::Flight &&
+          seed.phase != SeedPhase::Soil)
         continue;
       Vector3d force = seed.soil_force;
       const Vector3d torque = seed.soil_torque;
@@ -443,6 +510,46 @@ private:
     }
   }
 
+  // --- outputs -----------------------------------------------------------------------------
+
+  // Snapshot k is taken at the end of the first step that reaches k x output.vtk_interval.
+  void takeSnapshotIfDue() {
+    const double interval = layout_.output.vtk_interval;
+    if (interval <= 0.0 || !snapshots_ || current_time_ < next_snapshot_ * interval)
+      return;
+    TwinSnapshot snapshot;
+    snapshot.time = current_time_;
+    snapshot.seeds.owner_name = "seed_id";
+    snapshot.soil.owner_name = "window_seed_id";
+    for (const TrackedSeed& seed : seeds_) {
+      if (seed.phase == SeedPhase::Waiting)
+        continue;
+      const machines::RigidBodyState state = world_.state(seed.handle);
+      const bool resting = seed.phase == SeedPhase::Rest;
+      for (size_t i = 0; i < seed.body.shape.centres.size(); ++i) {
+        const Vector3d arm = state.orientation * seed.body.shape.centres[i];
+        snapshot.seeds.positions.push_back(state.position + arm);
+        snapshot.seeds.radii.push_back(seed.body.shape.radii[i]);
+        snapshot.seeds.velocities.push_back(
+            resting ? Vector3d::Zero()
+                    : Vector3d(state.velocity + state.angular_velocity.cross(arm)));
+        snapshot.seeds.owners.push_back(seed.outcome.seed_id);
+      }
+      if (!seed.window)
+        continue;
+      for (const soil::IntegratedSphere& sphere : seed.window->bed->integratedSpheres()) {
+        snapshot.soil.positions.push_back(sphere.position - seed.window->offset);
+        snapshot.soil.radii.push_back(sphere.radius);
+        snapshot.soil.velocities.push_back(sphere.velocity);
+        snapshot.soil.owners.push_back(seed.outcome.seed_id);
+      }
+    }
+    snapshots_(snapshot);
+    // One snapshot per call even if a step spans several intervals: the next is due at the
+    // next multiple of the interval after this time.
+    next_snapshot_ = static_cast<long long>(std::floor(current_time_ / interval)) + 1;
+  }
+
   void recordFinalState(TrackedSeed& seed, const machines::RigidBodyState& state, double time) {
     seed.outcome.final_position = state.position;
     seed.outcome.final_orientation = state.orientation * seed.body.principal_to_body.conjugate();
@@ -484,6 +591,7 @@ private:
   Layout layout_;
   SeedSpecies species_;
   TwinRunOptions options_;
+  SnapshotSink snapshots_;
   bool on_soil_;
   bool rigid_soil_;
   Vector3d gravity_;
@@ -492,10 +600,12 @@ private:
   machines::SurfacePairMapping materials_;
   std::optional<machines::SoilTray> tray_;
   std::optional<machines::HeightField> relief_field_; // rigid soil with roughness
+  std::optional<CellWheelRide> cell_wheel_ride_;      // wheel.mode: geometric
   double pull_off_force_ = 0.0;                       // N, rigid soil's adhesion
   double dem_step_ = 0.0;
   double current_time_ = 0.0;
   std::size_t last_active_ = 0;
+  long long next_snapshot_ = 0; // the next snapshot is due at this multiple of the interval
   std::vector<TrackedSeed> seeds_;
   StripRunStatistics statistics_;
 };
@@ -548,15 +658,16 @@ std::vector<PlannedSeed> planStripSeeds(const Layout& layout, const SeedSpecies&
 
 StripRunResult runTwin(const Layout& layout, const SeedSpecies& species,
                        const std::vector<PlannedSeed>& plan, const PatchProvider& patch_provider,
-                       const TwinRunOptions& options) {
-  return StripTwin(layout, species, plan, patch_provider, options).run();
+                       const TwinRunOptions& options, const SnapshotSink& snapshots) {
+  return StripTwin(layout, species, plan, patch_provider, options, snapshots).run();
 }
 
 StripRunResult runStripTwin(const Layout& layout, const SeedSpecies& species,
-                            const PatchProvider& patch_provider, const TwinRunOptions& options) {
+                            const PatchProvider& patch_provider, const TwinRunOptions& options,
+                            const SnapshotSink& snapshots) {
   std::mt19937_64 random(options.seed);
   const std::vector<PlannedSeed> plan = planStripSeeds(layout, species, random);
-  return runTwin(layout, species, plan, patch_provider, options);
+  return runTwin(layout, species, plan, patch_provider, options, snapshots);
 }
 
 } // namespace seedtwin

@@ -9,6 +9,7 @@
 #include "seeds/seed_models.h"
 #include "seeds/variety.h"
 #include "soil/contact/eepa_parameters.h"
+#include "twin/io/vtk_files.h"
 #include "twin/layout.h"
 
 #include <Eigen/Geometry>
@@ -44,13 +45,17 @@ struct StepContext {
   long long step = 0;
 };
 
-enum class SeedPhase { Waiting, Flight, Soil, Rest };
+// Cell: riding in its cell of the geometric wheel, not yet released.
+enum class SeedPhase { Waiting, Cell, Flight, Soil, Rest };
 
 // One seed from release to rest, in the tray frame.
 struct SeedOutcome {
   int seed_id = 0;
   int row = 0;
+  // At release: the kinematic wheel's release point, or in geometric mode the instant the
+  // seed last lost contact with its cell and the guard (machines/cell_wheel.h).
   double release_time = 0.0;                                  // s
+  Eigen::Vector3d release_position = Eigen::Vector3d::Zero(); // m, centre of mass
   Eigen::Vector3d release_velocity = Eigen::Vector3d::Zero(); // m/s
   Eigen::Vector3d release_spin = Eigen::Vector3d::Zero();     // rad/s
   bool impacted = false;
@@ -85,6 +90,19 @@ struct StripRunResult {
   StripRunStatistics statistics;
 };
 
+// What the twin shows ParaView at one instant (output.vtk_interval_ms), in the tray frame:
+// every released seed's member spheres (owner = seed id) and the soil spheres integrated in
+// any seed's window (owner = the id of the seed whose window it is).
+struct TwinSnapshot {
+  double time = 0.0; // s
+  io::SpherePoints seeds;
+  io::SpherePoints soil;
+};
+
+// Takes the snapshots of a run: called every layout.output.vtk_interval of simulated time
+// (from the first step on) when the interval is > 0.
+using SnapshotSink = std::function<void(const TwinSnapshot&)>;
+
 struct TwinRunOptions {
   int threads = 1;
   std::uint64_t seed = 1;
@@ -116,11 +134,12 @@ std::vector<PlannedSeed> planStripSeeds(const Layout& layout, const SeedSpecies&
 // planStripSeeds(...)); other experiments (the throwing rig) bring their own plan.
 StripRunResult runTwin(const Layout& layout, const SeedSpecies& species,
                        const std::vector<PlannedSeed>& plan, const PatchProvider& patch_provider,
-                       const TwinRunOptions& options);
+                       const TwinRunOptions& options, const SnapshotSink& snapshots = {});
 
 // The strip experiment: planStripSeeds then runTwin, from one random stream seeded by
 // options.seed.
 StripRunResult runStripTwin(const Layout& layout, const SeedSpecies& species,
-                            const PatchProvider& patch_provider, const TwinRunOptions& options);
+                            const PatchProvider& patch_provider, const TwinRunOptions& options,
+                            const SnapshotSink& snapshots = {});
 
 } // namespace seedtwin

@@ -1663,6 +1663,23 @@ std::size_t SoilBed::activeParticleCount() const {
   return impl_->active_bodies;
 }
 
+std::vector<IntegratedSphere> SoilBed::integratedSpheres() const {
+  const BodyArrays& b = impl_->bodies;
+  const SphereArrays& s = impl_->spheres;
+  std::vector<IntegratedSphere> integrated;
+  for (std::size_t body = 0; body < b.size(); ++body) {
+    if (b.integrated[body] == 0) {
+      continue;
+    }
+    for (int k = 0; k < b.sphere_count[body]; ++k) {
+      const std::uint32_t sphere = b.first_sphere[body] + k;
+      integrated.push_back({b.id[body], s.position[sphere], s.radius[sphere],
+                            b.velocity[body] + b.angular_velocity[body].cross(s.arm[sphere])});
+    }
+  }
+  return integrated;
+}
+
 double SoilBed::timeStep() const {
   return impl_->dt;
 }

@@ -77,6 +77,14 @@ struct ParticleState {
   Vec3 angular_velocity = Vec3::Zero();
 };
 
+// One sphere of a soil particle the bed integrated at the last step (for snapshots).
+struct IntegratedSphere {
+  std::uint32_t particle_id = 0; // stable id of its particle (a clump's three share it)
+  Vec3 position = Vec3::Zero();  // centre, m, bed frame
+  double radius = 0.0;           // m
+  Vec3 velocity = Vec3::Zero();  // of the sphere's centre, m/s
+};
+
 // One sphere of an external rigid body, in the body frame relative to its centre of mass.
 struct ExternalSphere {
   Vec3 centre = Vec3::Zero(); // m
@@ -196,6 +204,8 @@ public:
   // bed is integrated, the default). With no external body nothing moves.
   void setActiveRegion(double distance);
   std::size_t activeParticleCount() const; // bodies integrated at the last step
+  // The spheres of those bodies (every body when the active region is off), by body slot.
+  std::vector<IntegratedSphere> integratedSpheres() const;
 
   // --- stepping ------------------------------------------------------------------------
   double timeStep() const; // s

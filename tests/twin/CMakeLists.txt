@@ -10,6 +10,7 @@ add_executable(twin_tests
   sweep/sweep_command_test.cpp
   analysis/sowing_quality_test.cpp
   io/output_set_test.cpp
+  io/vtk_files_test.cpp
   plots/scatter_map_test.cpp
   config/layered_config_test.cpp
   config/layout_config_test.cpp
@@ -66,6 +67,11 @@ endif()
 add_executable(twin_diagnose_tests diagnose/strip_diagnosis_test.cpp)
 target_link_libraries(twin_diagnose_tests PRIVATE seedtwin::twin GTest::gtest_main seedtwin_warnings)
 gtest_discover_tests(twin_diagnose_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 900)
+
+# The geometric metering wheel against the kinematic one (Bullet only, bare belt).
+add_executable(twin_wheel_tests cell_wheel_ride_test.cpp)
+target_link_libraries(twin_wheel_tests PRIVATE seedtwin::twin GTest::gtest_main seedtwin_warnings)
+gtest_discover_tests(twin_wheel_tests DISCOVERY_TIMEOUT 60)
 
 # The twin's acceptance tests on the EEPA soil bed. The straight-down drop (about 25 s) runs
 # in CI with label `slow`; the fully dynamic comparison bed and the 1-vs-2 thread soil rerun

@@ -6,11 +6,13 @@
 #include "twin/cli/layout_options.h"
 #include "twin/cli/run_support.h"
 #include "twin/io/output_set.h"
+#include "twin/io/vtk_files.h"
 #include "twin/progress.h"
 #include "twin/soil_patch_cache.h"
 #include "twin/strip_experiment.h"
 #include "twin/strip_report.h"
 
+#include <cmath>
 #include <fmt/format.h>
 #include <iostream>
 #include <memory>
@@ -38,23 +40,52 @@ std::string runPlan(const Layout& layout, const StripRunResult* result = nullptr
   return plan;
 }
 
+// The layout's overrides with --vtk-every-ms as the last --set output.vtk_interval_ms.
+std::vector<std::string> stripOverrides(const RunOptions& options) {
+  std::vector<std::string> overrides = options.layout.overrides;
+  if (!options.vtk_every_ms)
+    return overrides;
+  const double interval = *options.vtk_every_ms;
+  if (!std::isfinite(interval) || interval <= 0.0)
+    throw std::invalid_argument(
+        fmt::format("--vtk-every-ms {}: the snapshot interval must be a finite number of "
+                    "milliseconds > 0 (e.g. --vtk-every-ms 5)",
+                    interval));
+  overrides.push_back(fmt::format("output.vtk_interval_ms={:.17g}", interval));
+  return overrides;
+}
+
 } // namespace
 
 int runStrip(const RunOptions& options, CommandContext& context) {
   const StripExperiment experiment =
-      loadStripExperiment(options.layout.config, options.layout.overrides);
+      loadStripExperiment(options.layout.config, stripOverrides(options));
   const Layout& layout = experiment.layout.bound.settings;
   const std::string variety = experiment.variety.seed.name;
   context.logger->info("{}", runPlan(layout));
 
   const PatchProvider patches = cachedPatches(options, context);
   const TwinProgress progress = twinProgress(context, context.seed);
+  // Snapshots are staged into the output set as the run goes and moved into place with the
+  // rest by commit(), the .pvd indices last.
+  io::OutputSet output(options.out);
+  io::VtkSeries seed_snapshots(output, "vtk", "seeds");
+  io::VtkSeries soil_snapshots(output, "vtk", "soil");
+  const SnapshotSink snapshots = [&](const TwinSnapshot& snapshot) {
+    seed_snapshots.add(snapshot.time, snapshot.seeds);
+    soil_snapshots.add(snapshot.time, snapshot.soil);
+  };
   const StripRunResult result =
-      runStripTwin(layout, experiment.species(), patches, progress.options);
+      runStripTwin(layout, experiment.species(), patches, progress.options, snapshots);
   progress.finish(result.statistics, layout.run.time_limit);
+  if (layout.output.vtk_interval > 0.0) {
+    seed_snapshots.finish();
+    soil_snapshots.finish();
+    context.logger->info("{} ParaView snapshots in {}/vtk/ (seeds.pvd, soil.pvd)",
+                         seed_snapshots.size(), options.out);
+  }
 
   const StripSummary summary = summariseStrip(layout, result);
-  io::OutputSet output(options.out);
   output.stageText("seeds.csv", seedsCsv(layout, variety, result));
   output.stageText("summary.json", summaryJson(summary, variety));
   if (layout.output.scatter_map) {
@@ -100,6 +131,9 @@ int runExperiment(const RunOptions& options, CommandContext& context) {
   if (!options.grid.empty())
     throw std::invalid_argument("--grid runs a throwing_test layout point by point; for the "
                                 "strip-width experiment use `seedtwin sweep`");
+  if (options.vtk_every_ms && experimentKind(options.layout) != ExperimentKind::StripWidth)
+    throw std::invalid_argument("--vtk-every-ms writes snapshots of the strip-width experiment "
+                                "only; this layout's experiment.kind is another");
   return runStrip(options, context);
 }
 
@@ -114,6 +148,10 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
   command->add_option("--grid", options->grid,
                       "Throwing test: run every point of key=v1,v2,... (repeatable), e.g. "
                       "--grid throwing.height_mm=100,150,200");
+  command->add_option("--vtk-every-ms", options->vtk_every_ms,
+                      "Strip runs: write ParaView snapshots of the seeds and the active soil "
+                      "every N ms of simulated time into <out>/vtk/ (same as --set "
+                      "output.vtk_interval_ms=N)");
   command->add_option("--cache", options->cache,
                       "Folder of cached settled soil beds (default ~/.cache/seedtwin)");
   command->callback([&action, options] {

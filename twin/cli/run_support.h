@@ -19,6 +19,7 @@ struct RunOptions {
   std::vector<std::string> grid; // --grid key=v1,v2: one run per point (throwing test)
   std::string out = "seedtwin-out";
   std::string cache;
+  std::optional<double> vtk_every_ms; // --vtk-every-ms: output.vtk_interval_ms (strip runs)
 };
 
 // Settled patches from the cache folder (--cache, default ~/.cache/seedtwin).

@@ -51,7 +51,9 @@ void describeMachineKeys(SectionBuilder<Layout, Layout>& root) {
   using machines::SoilTraySettings;
   using machines::WheelMode;
 
-  root.section("wheel", &Layout::wheel, "The seed-metering cell wheel (paper section 5.4).")
+  auto wheel =
+      root.section("wheel", &Layout::wheel, "The seed-metering cell wheel (paper section 5.4).");
+  wheel
       .choice("mode", &MeteringWheelSettings::mode,
               {{"kinematic", WheelMode::Kinematic}, {"geometric", WheelMode::Geometric}},
               "kinematic: seeds spawn at the release point; geometric: seeds ride in Bullet "
@@ -73,6 +75,26 @@ void describeMachineKeys(SectionBuilder<Layout, Layout>& root) {
               closed(-180, 180), "Angle from bottom dead centre where the guard ends.")
       .numberList("rows_y_mm", &MeteringWheelSettings::rows_y, units::millimetre, any(),
                   "Lateral position of each row line (one wheel per row).");
+  wheel
+      .section(
+          "geometric", &MeteringWheelSettings::geometric,
+          "The wheel's solid cells and guard in wheel.mode: geometric (machines/cell_wheel.h); "
+          "the paper gives none of these sizes.")
+      .number("fin_thickness_mm", &machines::GeometricWheelSettings::fin_thickness,
+              units::millimetre, greaterThan(0), "Thickness of the radial fins between cells.")
+      .number("cell_width_mm", &machines::GeometricWheelSettings::cell_width, units::millimetre,
+              greaterThan(0), "Axial width of a cell between the wheel's side discs.")
+      .number("radial_play_mm", &machines::GeometricWheelSettings::radial_play, units::millimetre,
+              atLeast(0), "Room between the cell floor and a mean seed lying on the guard.")
+      .number("guard_gap_mm", &machines::GeometricWheelSettings::guard_gap, units::millimetre,
+              greaterThan(0), "Gap between the fin tips and the guard.")
+      .number("guard_thickness_mm", &machines::GeometricWheelSettings::guard_thickness,
+              units::millimetre, greaterThan(0), "Thickness of the guard's arc shell.")
+      .number("spawn_lead_deg", &machines::GeometricWheelSettings::spawn_lead, units::degree,
+              closed(5, 170),
+              "Wheel angle before the guard's end at which a seed is put into its cell.")
+      .number("cell_step_s", &machines::GeometricWheelSettings::cell_step, units::second,
+              closed(1e-7, 1e-3), "Time step while any seed rides in a cell.");
   root.section("belt", &Layout::belt, "The seedbed belt (paper section 5.4).")
       .number("speed_mps", &SeedbedBeltSettings::speed, units::metre_per_second, atLeast(0),
               "Belt surface speed; the paper's relative throwing speed is this + 0.07 m/s.")

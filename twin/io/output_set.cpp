@@ -22,12 +22,29 @@ OutputSet::~OutputSet() {
     std::error_code ignored;
     std::filesystem::remove(file.temporary, ignored);
   }
+  // Deepest first; remove() leaves a folder that is not empty.
+  for (const std::filesystem::path& folder : created_folders_) {
+    std::error_code ignored;
+    std::filesystem::remove(folder, ignored);
+  }
 }
 
 std::filesystem::path OutputSet::stagePath(const std::string& name) {
   const std::filesystem::path final = folder_ / name;
-  const std::filesystem::path temporary =
-      folder_ / ("." + name + ".partial-" + std::to_string(::getpid()));
+  // A name in a subfolder (vtk/seeds.pvd) is staged beside its final place, so the rename
+  // stays within one folder; subfolders this set creates go again when nothing is committed.
+  const std::filesystem::path parent = final.parent_path();
+  if (!std::filesystem::exists(parent)) {
+    for (std::filesystem::path missing = parent; !std::filesystem::exists(missing);
+         missing = missing.parent_path())
+      created_folders_.push_back(missing);
+    std::filesystem::create_directories(parent);
+  }
+  // Built by appending: GCC 12 warns falsely (-Wrestrict) on "." + std::string&&.
+  std::string temporary_name = ".";
+  temporary_name += final.filename().string();
+  temporary_name += ".partial-" + std::to_string(::getpid());
+  const std::filesystem::path temporary = parent / temporary_name;
   staged_.push_back({temporary, final});
   return temporary;
 }

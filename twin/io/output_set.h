@@ -17,7 +17,8 @@ public:
   OutputSet(const OutputSet&) = delete;
   OutputSet& operator=(const OutputSet&) = delete;
 
-  // Writes `content` to the staged copy of `name` (flushed and synced).
+  // Writes `content` to the staged copy of `name` (flushed and synced). A name may contain
+  // subfolders ("vtk/seeds_000000.vtp"); files are moved into place in the order staged.
   void stageText(const std::string& name, const std::string& content);
   // A temporary path for a file some library writes itself (cairo); staged under `name`.
   std::filesystem::path stagePath(const std::string& name);
@@ -33,6 +34,7 @@ private:
   };
   std::filesystem::path folder_;
   std::vector<Staged> staged_;
+  std::vector<std::filesystem::path> created_folders_; // deepest first
   bool committed_ = false;
 };
 

@@ -173,6 +173,41 @@ TEST(SoilBedExternal, ActiveRegionIntegratesOnlyParticlesNearTheBody) {
   EXPECT_EQ(bed.activeParticleCount(), 100u);
 }
 
+// integratedSpheres() (the twin's ParaView snapshots) lists exactly the bodies the bed
+// integrated, each sphere at its centre with its rigid-body velocity v + omega x arm.
+TEST(SoilBedExternal, IntegratedSpheresAreTheMovingOnesWithRigidBodyVelocities) {
+  SoilBed bed(SoilBedSettings{}, weightlessBox());
+  for (int ix = 0; ix < 8; ++ix)
+    bed.addSphere(Vec3(1e-3 + ix * 1.8e-3, 1e-3, 1e-3), Vec3(0.01, 0.0, 0.0));
+  const Quaternion turned(Eigen::AngleAxisd(0.3, Vec3(1, 2, 3).normalized()));
+  const std::uint32_t clump_id = bed.addClump(Vec3(2e-3, 1e-3, 3e-3), turned);
+  bed.setParticleVelocity(clump_id, Vec3(0.0, 0.02, 0.0), Vec3(0.0, 0.0, 40.0));
+  ExternalBodyState state;
+  state.position = Vec3(1e-3, 1e-3, 6e-3);
+  bed.addExternalBody(seedBody({{Vec3::Zero(), 2e-3}}), state);
+  // The first sphere's surface is 3 mm from the body's, the second's 3.3 mm.
+  bed.setActiveRegion(3.2e-3);
+  bed.step();
+  const std::vector<IntegratedSphere> spheres = bed.integratedSpheres();
+  std::size_t clump_spheres = 0;
+  std::vector<std::uint32_t> bodies;
+  for (const IntegratedSphere& sphere : spheres) {
+    if (bodies.empty() || bodies.back() != sphere.particle_id)
+      bodies.push_back(sphere.particle_id);
+    const ParticleState particle = bed.particle(sphere.particle_id);
+    EXPECT_FALSE(particle.fixed);
+    const Vec3 arm = sphere.position - particle.position;
+    EXPECT_LT(arm.norm(), kRadius) << "a member sphere lies within a radius of the centre";
+    EXPECT_NEAR((sphere.velocity - particle.velocity - particle.angular_velocity.cross(arm)).norm(),
+                0.0, 1e-12);
+    EXPECT_DOUBLE_EQ(sphere.radius, kRadius);
+    clump_spheres += sphere.particle_id == clump_id ? 1 : 0;
+  }
+  EXPECT_EQ(bodies.size(), bed.activeParticleCount());
+  EXPECT_EQ(bed.activeParticleCount(), 2u) << "the first sphere and the clump; the rest is held";
+  EXPECT_EQ(clump_spheres, 3u) << "the clump under the body is integrated, all three spheres";
+}
+
 // A clump at the edge of the active region (its near sphere inside, its far sphere a member
 // span further out) runs into a free soil sphere two neighbour ranges from the near sphere.
 // That sphere must be in play (held as boundary) so the two touch whenever they overlap; found as a
