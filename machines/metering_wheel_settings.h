@@ -33,9 +33,17 @@ struct GeometricWheelSettings {
   // the cell, and rides the rest of the way under gravity.
   double spawn_lead = std::numbers::pi / 2.4; // rad (75 degrees)
   // Time step while a seed rides in a cell. A cell moves 7 um per 1e-4 s step; the flight
-  // step suffices: 1e-4 s and 2.5e-5 s give mean release velocities within 1 % of each
-  // other (tests/twin/cell_wheel_ride_test.cpp, 6 SN42 seeds), at a quarter of the cost.
+  // step suffices: 1e-4 s and 2.5e-5 s give mean release speeds within 0.1 % and vertical
+  // release velocities within 2 % of each other (9 SN42 seeds at 0.5 m/s, docs/wheel.md), at
+  // a quarter of the cost.
   double cell_step = 1.0e-4; // s
+  // Seed-wheel and seed-guard contact. The paper does not give it; Boac et al. 2010 (Trans.
+  // ASABE 53(4), single-sphere DEM soybean) used e 0.6, mu_s 0.30 and mu_r 0.05 for soybean on
+  // steel (notes section 5). The belt's values (belt.seed_*) are a rubber belt's, whose rolling
+  // friction 1.0 would keep a seed from turning in its cell at all.
+  double seed_restitution = 0.6;       // 1
+  double seed_friction = 0.30;         // 1
+  double seed_rolling_friction = 0.05; // 1
 };
 
 struct MeteringWheelSettings {

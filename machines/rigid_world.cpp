@@ -91,6 +91,23 @@ struct RigidWorld::Impl {
     return *seeds[static_cast<size_t>(handle)];
   }
 
+  // A body moved by the machine: infinite mass, posed through its motion state.
+  KinematicHandle addKinematic(std::unique_ptr<btCollisionShape> shape, const btTransform& pose,
+                               const BulletMaterial& material) {
+    auto motion = std::make_unique<btDefaultMotionState>(pose);
+    btRigidBody::btRigidBodyConstructionInfo info(0.0, motion.get(), shape.get());
+    auto body = std::make_unique<btRigidBody>(info);
+    applyMaterial(*body, material);
+    body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    body->setActivationState(DISABLE_DEACTIVATION);
+    world.addRigidBody(body.get());
+    kinematic_bodies.push_back(body.get());
+    kinematic_motions.push_back(std::move(motion));
+    shapes.push_back(std::move(shape));
+    static_bodies.push_back(std::move(body));
+    return static_cast<KinematicHandle>(kinematic_bodies.size() - 1);
+  }
+
   void addStatic(std::unique_ptr<btCollisionShape> shape, const btTransform& pose,
                  const BulletMaterial& material) {
     btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape.get());
@@ -154,20 +171,8 @@ KinematicHandle RigidWorld::addKinematicBox(const Eigen::Vector3d& half_extents,
                                             const Eigen::Vector3d& centre,
                                             const Eigen::Quaterniond& orientation,
                                             const BulletMaterial& material) {
-  auto shape = std::make_unique<btBoxShape>(toBullet(half_extents));
-  auto motion =
-      std::make_unique<btDefaultMotionState>(btTransform(toBullet(orientation), toBullet(centre)));
-  btRigidBody::btRigidBodyConstructionInfo info(0.0, motion.get(), shape.get());
-  auto body = std::make_unique<btRigidBody>(info);
-  applyMaterial(*body, material);
-  body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
-  body->setActivationState(DISABLE_DEACTIVATION);
-  impl_->world.addRigidBody(body.get());
-  impl_->kinematic_bodies.push_back(body.get());
-  impl_->kinematic_motions.push_back(std::move(motion));
-  impl_->shapes.push_back(std::move(shape));
-  impl_->static_bodies.push_back(std::move(body));
-  return static_cast<KinematicHandle>(impl_->kinematic_bodies.size() - 1);
+  return impl_->addKinematic(std::make_unique<btBoxShape>(toBullet(half_extents)),
+                             btTransform(toBullet(orientation), toBullet(centre)), material);
 }
 
 void RigidWorld::moveKinematic(KinematicHandle box, const Eigen::Vector3d& centre) {
@@ -200,19 +205,8 @@ KinematicHandle RigidWorld::addKinematicCompound(const std::vector<CompoundPart>
                             child.get());
     impl_->shapes.push_back(std::move(child));
   }
-  auto motion =
-      std::make_unique<btDefaultMotionState>(btTransform(toBullet(orientation), toBullet(origin)));
-  btRigidBody::btRigidBodyConstructionInfo info(0.0, motion.get(), compound.get());
-  auto body = std::make_unique<btRigidBody>(info);
-  applyMaterial(*body, material);
-  body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
-  body->setActivationState(DISABLE_DEACTIVATION);
-  impl_->world.addRigidBody(body.get());
-  impl_->kinematic_bodies.push_back(body.get());
-  impl_->kinematic_motions.push_back(std::move(motion));
-  impl_->shapes.push_back(std::move(compound));
-  impl_->static_bodies.push_back(std::move(body));
-  return static_cast<KinematicHandle>(impl_->kinematic_bodies.size() - 1);
+  return impl_->addKinematic(std::move(compound),
+                             btTransform(toBullet(orientation), toBullet(origin)), material);
 }
 
 void RigidWorld::moveKinematic(KinematicHandle body, const Eigen::Vector3d& origin,

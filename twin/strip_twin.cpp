@@ -267,9 +267,9 @@ private:
           "kinematic wheel's release; with wheel.mode: geometric the release comes out of the "
           "cell contacts: disable them or use wheel.mode: kinematic");
     const double seed_radius = seeds_.empty() ? 3.5e-3 : seeds_.front().body.equivalent_radius;
-    const machines::ContactPairCoefficients seed_machine{layout_.belt.seed_restitution,
-                                                         layout_.belt.seed_friction,
-                                                         layout_.belt.seed_rolling_friction};
+    const machines::GeometricWheelSettings& cells = layout_.wheel.geometric;
+    const machines::ContactPairCoefficients seed_machine{
+        cells.seed_restitution, cells.seed_friction, cells.seed_rolling_friction};
     const machines::SurfacePairMapping wheel_materials = machines::mapSeedAndSurface(
         contactCoefficients(species_.seed_seed), seed_machine, seed_radius);
     cell_wheel_ride_.emplace(world_, layout_.wheel,

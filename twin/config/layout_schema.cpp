@@ -94,7 +94,13 @@ void describeMachineKeys(SectionBuilder<Layout, Layout>& root) {
               closed(5, 170),
               "Wheel angle before the guard's end at which a seed is put into its cell.")
       .number("cell_step_s", &machines::GeometricWheelSettings::cell_step, units::second,
-              closed(1e-7, 1e-3), "Time step while any seed rides in a cell.");
+              closed(1e-7, 1e-3), "Time step while any seed rides in a cell.")
+      .number("seed_restitution", &machines::GeometricWheelSettings::seed_restitution, units::none,
+              openClosed(0, 1), "Seed-wheel and seed-guard coefficient of restitution.")
+      .number("seed_friction", &machines::GeometricWheelSettings::seed_friction, units::none,
+              atLeast(0), "Seed-wheel and seed-guard sliding friction coefficient.")
+      .number("seed_rolling_friction", &machines::GeometricWheelSettings::seed_rolling_friction,
+              units::none, atLeast(0), "Seed-wheel and seed-guard rolling friction coefficient.");
   root.section("belt", &Layout::belt, "The seedbed belt (paper section 5.4).")
       .number("speed_mps", &SeedbedBeltSettings::speed, units::metre_per_second, atLeast(0),
               "Belt surface speed; the paper's relative throwing speed is this + 0.07 m/s.")

@@ -110,15 +110,16 @@ TEST_F(MpiSweep, BadInputIsReportedOnceWithExitCodeTwo) {
 }
 
 TEST_F(MpiSweep, ARunThatFailsStopsTheSweepNamingItAndKeepsTheFinishedRuns) {
-  // wheel.mode: geometric passes the configuration check but the twin refuses it at the start
-  // of the run; the kinematic run beside it finishes.
-  const auto failed =
-      runCommand(underMpirun(2, "-q sweep --set belt.surface=bare_belt --set seeds.max_count=2 "
-                                "--grid wheel.mode=kinematic,geometric --out " +
-                                    (folder_ / "out").string()));
+  // A release-time jitter with wheel.mode: geometric passes the configuration check but the
+  // twin refuses it at the start of the run; the kinematic run beside it finishes.
+  const auto failed = runCommand(
+      underMpirun(2, "-q sweep --set belt.surface=bare_belt --set seeds.max_count=2 --set "
+                     "effects.release_jitter.sd_s=0.001 --grid wheel.mode=kinematic,geometric "
+                     "--out " +
+                         (folder_ / "out").string()));
   EXPECT_NE(failed.exit_code, 0);
   EXPECT_THAT(failed.out + failed.err,
-              HasSubstr("wheel.mode: geometric is not available yet; use wheel.mode: kinematic"));
+              HasSubstr("with wheel.mode: geometric the release comes out of the cell contacts"));
   EXPECT_FALSE(std::filesystem::exists(folder_ / "out" / "sweep.csv"));
   size_t finished = 0;
   for (const auto& run : std::filesystem::directory_iterator(folder_ / "out" / "runs"))
