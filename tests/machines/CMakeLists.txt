@@ -1,5 +1,6 @@
 # Tests of seedtwin::machines (one executable, mirroring machines/).
 add_executable(machines_tests
+  cell_wheel_test.cpp
   height_field_test.cpp
   metering_wheel_test.cpp
   rigid_world_test.cpp
