@@ -13,22 +13,39 @@ namespace {
 using Eigen::Vector3d;
 
 constexpr double kGuardClearance = 1.0e-4; // m, seed's outer side to the guard when put in
+constexpr double kSeatMargin = 3.0e-4;     // m, room left in a cell beside the seed's pose
+constexpr double kYawStep = 0.5 * std::numbers::pi / 180.0;     // rad
+constexpr double kLargestYaw = 45.0 * std::numbers::pi / 180.0; // rad
 
-// The seed's spheres in its body (L, W, T) frame.
-std::vector<Vector3d> bodyFrameCentres(const SeedBody& body) {
-  std::vector<Vector3d> centres;
-  for (const Vector3d& centre : body.shape.centres)
-    centres.push_back(body.principal_to_body * centre);
-  return centres;
+// Largest reach of the seed's spheres along +axis from its centre of mass, with the body
+// (L, W, T) frame turned by `pose` within its seat frame.
+double reach(const SeedBody& body, const Eigen::Matrix3d& pose, const Vector3d& axis) {
+  double largest = 0.0;
+  for (size_t i = 0; i < body.shape.centres.size(); ++i)
+    largest =
+        std::max(largest, (pose * (body.principal_to_body * body.shape.centres[i])).dot(axis) +
+                              body.shape.radii[i]);
+  return largest;
 }
 
-// Largest reach of the spheres along +axis from the centre of mass.
-double reach(const SeedBody& body, const Vector3d& axis) {
-  const std::vector<Vector3d> centres = bodyFrameCentres(body);
-  double largest = 0.0;
-  for (size_t i = 0; i < centres.size(); ++i)
-    largest = std::max(largest, centres[i].dot(axis) + body.shape.radii[i]);
-  return largest;
+// The seed's extents in its seat frame (x along the wheel axis, y radial, z along the circle).
+struct SeatExtents {
+  double outer = 0.0;        // m, towards the guard
+  double inner = 0.0;        // m, towards the hub
+  double along_circle = 0.0; // m, the larger half extent along the circle
+  double across = 0.0;       // m, the larger half extent along the wheel axis
+};
+
+SeatExtents seatExtents(const SeedBody& body, const Eigen::Matrix3d& pose) {
+  return {reach(body, pose, Vector3d::UnitY()), reach(body, pose, -Vector3d::UnitY()),
+          std::max(reach(body, pose, Vector3d::UnitZ()), reach(body, pose, -Vector3d::UnitZ())),
+          std::max(reach(body, pose, Vector3d::UnitX()), reach(body, pose, -Vector3d::UnitX()))};
+}
+
+// Turned by `yaw` about the radial (W) axis, and half a turn more when `flipped`.
+Eigen::Matrix3d seatPose(double yaw, bool flipped) {
+  return Eigen::AngleAxisd(yaw + (flipped ? std::numbers::pi : 0.0), Vector3d::UnitY())
+      .toRotationMatrix();
 }
 
 double boundingRadius(const SeedBody& body) {
@@ -55,8 +72,10 @@ double CellWheelRide::entryTime(const machines::SeedRelease& release) const {
   return release.time - (settings_.release_angle - entry_angle) / settings_.speed;
 }
 
-machines::RigidBodyState
-CellWheelRide::seat(const SeedBody& body, const machines::SeedRelease& release, double time) const {
+machines::RigidBodyState CellWheelRide::seat(const SeedBody& body,
+                                             const machines::SeedRelease& release,
+                                             const Eigen::Quaterniond& planned_orientation,
+                                             double time) const {
   const machines::CellWheel& wheel = this->wheel(release.row);
   const machines::CellWheelGeometry& geometry = wheel.geometry();
   // Where the release's cell is now (its centreline passes release_angle at release.time).
@@ -64,32 +83,41 @@ CellWheelRide::seat(const SeedBody& body, const machines::SeedRelease& release, 
       settings_.release_angle + settings_.speed * (time - release.time), time);
   const Vector3d radial = wheel.radialDirection(angle);
   const Vector3d axial = Vector3d::UnitY();
-  Eigen::Matrix3d axes; // columns: body L, W, T in the tray frame
-  axes.col(0) = axial;
-  axes.col(1) = radial;
-  axes.col(2) = axial.cross(radial);
-  const double outer = reach(body, Vector3d::UnitY());
-  const double inner = reach(body, -Vector3d::UnitY());
-  const double along_circle =
-      std::max(reach(body, Vector3d::UnitZ()), reach(body, -Vector3d::UnitZ()));
-  const double across = std::max(reach(body, Vector3d::UnitX()), reach(body, -Vector3d::UnitX()));
-  const double centre_radius = geometry.guard_inner_radius - kGuardClearance - outer;
-  if (2.0 * across > geometry.cell_width)
+  Eigen::Matrix3d seat; // columns: the seat frame's axes in the tray frame
+  seat.col(0) = axial;
+  seat.col(1) = radial;
+  seat.col(2) = axial.cross(radial);
+  const auto fits = [&](const SeatExtents& extents) {
+    const double centre_radius = geometry.guard_inner_radius - kGuardClearance - extents.outer;
+    return 2.0 * extents.across + kSeatMargin <= geometry.cell_width &&
+           2.0 * extents.along_circle + kSeatMargin <= geometry.cellOpening(centre_radius) &&
+           centre_radius - extents.inner >= geometry.hub_radius;
+  };
+  const SeatExtents straight = seatExtents(body, seatPose(0.0, false));
+  if (!fits(straight))
     throw std::invalid_argument(fmt::format(
-        "wheel.mode: geometric: a seed {:.2f} mm long does not fit cells {:.2f} mm wide; raise "
-        "wheel.geometric.cell_width_mm",
-        2e3 * across, geometry.cell_width * 1e3));
-  if (2.0 * along_circle > geometry.cellOpening(centre_radius) ||
-      centre_radius - inner < geometry.hub_radius)
-    throw std::invalid_argument(fmt::format(
-        "wheel.mode: geometric: a seed {:.2f} mm thick does not fit {} cells of {:.2f} mm "
-        "(between fins {:.2f} mm thick) at {:.2f} mm from the axis; use fewer wheel.cells, a "
-        "larger wheel.radius_mm or thinner wheel.geometric.fin_thickness_mm",
-        2e3 * along_circle, geometry.cells, geometry.cellOpening(centre_radius) * 1e3,
-        geometry.fin_thickness * 1e3, centre_radius * 1e3));
+        "wheel.mode: geometric: a seed of {:.2f} x {:.2f} mm (length x thickness) does not fit "
+        "{} cells {:.2f} mm wide with {:.2f} mm between fins {:.2f} mm thick at the release "
+        "radius; use fewer wheel.cells, a larger wheel.radius_mm, a wider "
+        "wheel.geometric.cell_width_mm or thinner wheel.geometric.fin_thickness_mm",
+        2e3 * straight.across, 2e3 * straight.along_circle, geometry.cells,
+        geometry.cell_width * 1e3, geometry.cellOpening(geometry.release_radius) * 1e3,
+        geometry.fin_thickness * 1e3));
+  // The seed lies in no particular pose among those that fit: its L axis turned about W by a
+  // yaw up to the largest that fits, end for end or not. Both come from the plan's uniform
+  // random orientation q (so no random stream is added): the z component of q e_L is uniform
+  // on [-1, 1] (Archimedes) and sets the yaw's share, the sign of its x component the flip.
+  double largest_yaw = 0.0;
+  while (largest_yaw < kLargestYaw &&
+         fits(seatExtents(body, seatPose(largest_yaw + kYawStep, false))))
+    largest_yaw += kYawStep;
+  const Vector3d drawn = planned_orientation * Vector3d::UnitX();
+  const Eigen::Matrix3d pose = seatPose(drawn.z() * largest_yaw, drawn.x() < 0.0);
+  const SeatExtents extents = seatExtents(body, pose);
+  const double centre_radius = geometry.guard_inner_radius - kGuardClearance - extents.outer;
   machines::RigidBodyState state;
   state.position = wheel.centre(time) + centre_radius * radial;
-  state.orientation = Eigen::Quaterniond(axes);
+  state.orientation = Eigen::Quaterniond(seat * pose);
   state.velocity = wheel.pointVelocity(state.position, time);
   state.angular_velocity = wheel.angularVelocity();
   return state;

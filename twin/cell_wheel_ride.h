@@ -5,10 +5,12 @@
 // Put in: the seed of a planned release at t_r (the instant its cell passes the kinematic
 // release angle phi_r) is put into that cell at t_r - (phi_r - phi_s) / omega, where
 // phi_s = guard_end - spawn_lead, i.e. when the cell is spawn_lead before the guard's end. It
-// lies with its length along the wheel axis, its width radial and its thickness along the
-// circle (the only way a soybean of 7.4 x 7.1 x 6.6 mm fits a 24-cell, 33.4 mm wheel), its
-// outer side 0.1 mm inside the guard, at rest in the cell: velocity v_c + omega x r, spin
-// omega. (A cell that would have been filled before t = 0 is filled at t = 0 where it is.)
+// lies with its width radial and its length along the wheel axis, turned about the radial
+// axis by a yaw up to the largest that leaves 0.3 mm of room (about 8 degrees for SN42),
+// end for end or not, both drawn from the plan's random orientation (the only poses in
+// which a soybean of 7.4 x 7.1 x 6.6 mm fits a 24-cell, 33.4 mm wheel); its outer side 0.1 mm
+// inside the guard, at rest in the cell: velocity v_c + omega x r, spin omega. (A cell that
+// would have been filled before t = 0 is filled at t = 0 where it is.)
 //
 // Released: the seed's state at the end of the first step of its last contact-free spell
 // with the wheel and the guard; the spell is known to be the last once the seed's bounding
@@ -46,7 +48,7 @@ public:
   // The seed lying in its cell at `time` (body L, W, T frame, for bulletSeed). Throws
   // std::invalid_argument naming the wheel key when the seed does not fit its cell.
   machines::RigidBodyState seat(const SeedBody& body, const machines::SeedRelease& release,
-                                double time) const;
+                                const Eigen::Quaterniond& planned_orientation, double time) const;
   // Poses every wheel for the end of the step that ends at `time`.
   void moveTo(machines::RigidWorld& world, double time) const;
   // After a step ending at `time`: the release once the seed is clear of wheel and guard.

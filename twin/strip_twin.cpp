@@ -284,7 +284,7 @@ private:
           cell_wheel_ride_->entryTime(seed.release) > context.time)
         continue;
       const machines::RigidBodyState seated =
-          cell_wheel_ride_->seat(seed.body, seed.release, context.time);
+          cell_wheel_ride_->seat(seed.body, seed.release, seed.release_orientation, context.time);
       seed.handle = world_.addSeed(bulletSeed(seed.body, materials_.seed, seated));
       seed.phase = SeedPhase::Cell;
     }

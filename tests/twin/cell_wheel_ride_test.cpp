@@ -12,6 +12,8 @@
 //   uneven underside can move the support point by ~0.2 mm, 0.3 degrees at 37 mm), and less
 //   than the guard's end plus the angle of a seed width at the release radius (12 degrees),
 //   for a guard ending after and before bottom dead centre.
+// - a geometric run is reproducible bit for bit; kinematic-release effects and seeds that do
+//   not fit their cells are refused with the key to change.
 // The test prints where the modes differ: release time lag, angle, vertical velocity, spin.
 
 #include "twin/strip_experiment.h"
@@ -170,6 +172,37 @@ TEST(GeometricWheel, NoSeedLeavesBeforeTheGuardEnds) {
       EXPECT_LT(angle / kDegree, guard_end + 12.0);
     }
   }
+}
+
+TEST(GeometricWheel, SameSeedSameBits) {
+  const std::vector<std::string> small{"wheel.geometric.spawn_lead_deg=30", "seeds.max_count=4",
+                                       "run.time_limit_s=1.0"};
+  const WheelRun first = bareBeltRun("geometric", small);
+  const WheelRun second = bareBeltRun("geometric", small);
+  ASSERT_EQ(first.result.seeds.size(), 4u);
+  for (size_t i = 0; i < first.result.seeds.size(); ++i) {
+    EXPECT_EQ(first.result.seeds[i].release_time, second.result.seeds[i].release_time);
+    EXPECT_EQ(first.result.seeds[i].release_velocity, second.result.seeds[i].release_velocity);
+    EXPECT_EQ(first.result.seeds[i].final_position, second.result.seeds[i].final_position);
+  }
+}
+
+TEST(GeometricWheel, RefusesKinematicReleaseEffectsAndSeedsThatDoNotFit) {
+  const auto failure = [](const std::string& setting) {
+    try {
+      bareBeltRun("geometric", {"seeds.max_count=1", "run.time_limit_s=0.1", setting});
+    } catch (const std::invalid_argument& error) {
+      return std::string(error.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(failure("effects.release_jitter.sd_s=0.001").find("release comes out of the cell"),
+            std::string::npos);
+  // A 7.4 mm long seed in 6 mm wide cells; an 6.6 mm thick one between fins 3 mm thick.
+  EXPECT_NE(failure("wheel.geometric.cell_width_mm=6").find("wheel.geometric.cell_width_mm"),
+            std::string::npos);
+  EXPECT_NE(failure("wheel.geometric.fin_thickness_mm=3").find("fewer wheel.cells"),
+            std::string::npos);
 }
 
 } // namespace
