@@ -4,7 +4,6 @@
 #include "twin/rigid_soil.h"
 #include "twin/seed_body.h"
 
-#include "machines/cell_wheel.h"
 #include "machines/height_field.h"
 #include "machines/metering_wheel.h"
 #include "machines/rigid_world.h"

@@ -53,7 +53,8 @@ struct SeedOutcome {
   int seed_id = 0;
   int row = 0;
   // At release: the kinematic wheel's release point, or in geometric mode the instant the
-  // seed last lost contact with its cell and the guard (machines/cell_wheel.h).
+  // seed last lost contact with its cell and the guard (twin/cell_wheel_ride.h); a seed still
+  // in its cell at run.time_limit_s keeps the kinematic plan's values (and is not settled).
   double release_time = 0.0;                                  // s
   Eigen::Vector3d release_position = Eigen::Vector3d::Zero(); // m, centre of mass
   Eigen::Vector3d release_velocity = Eigen::Vector3d::Zero(); // m/s

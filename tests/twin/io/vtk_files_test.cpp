@@ -230,6 +230,14 @@ TEST(RunCommandVtk, WritesIndexedSnapshotsAndRejectsABadInterval) {
           readXml(readText(out / "vtk" / entry.attributes.at("file"))).child("PolyData");
       EXPECT_EQ(piece.name, "PolyData");
     }
+    // Every snapshot written is listed, and no temporary file is left.
+    size_t files = 0;
+    for (const auto& file : std::filesystem::directory_iterator(out / "vtk")) {
+      const std::string name = file.path().filename().string();
+      EXPECT_EQ(name.find(".partial"), std::string::npos) << name;
+      files += name.rfind(stem + "_", 0) == 0 && file.path().extension() == ".vtp" ? 1 : 0;
+    }
+    EXPECT_EQ(files, entries.size()) << stem;
   }
   std::filesystem::remove_all(out);
   for (const std::string bad : {"0", "-5", "inf", "nan"}) {
