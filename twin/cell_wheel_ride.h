@@ -6,16 +6,17 @@
 // release angle phi_r) is put into that cell at t_r - (phi_r - phi_s) / omega, where
 // phi_s = guard_end - spawn_lead, i.e. when the cell is spawn_lead before the guard's end. It
 // lies with its width radial and its length along the wheel axis, turned about the radial
-// axis by a yaw up to the largest that leaves 0.3 mm of room (about 8 degrees for SN42),
-// end for end or not, both drawn from the plan's random orientation (the only poses in
-// which a soybean of 7.4 x 7.1 x 6.6 mm fits a 24-cell, 33.4 mm wheel); its outer side 0.1 mm
-// inside the guard, at rest in the cell: velocity v_c + omega x r, spin omega. (A cell that
-// would have been filled before t = 0 is filled at t = 0 where it is.)
+// axis by a yaw up to the largest that leaves 0.3 mm of room in the cell (at most 45 degrees,
+// beyond which its length would lie more along the circle than across it), end for end or
+// not, both drawn from the plan's random orientation (the only poses in which a soybean of
+// 7.4 x 7.1 x 6.6 mm fits a 24-cell, 33.4 mm wheel); its outer side 0.1 mm inside the guard,
+// at rest in the cell: velocity v_c + omega x r, spin omega. (A cell that would have been
+// filled before t = 0 is filled at t = 0 where it is.)
 //
 // Released: the seed's state at the end of the first step of its last contact-free spell
 // with the wheel and the guard; the spell is known to be the last once the seed's bounding
 // sphere lies wholly outside the guard's outer radius, from where it cannot touch either
-// again. Until then the seed stays in phase Cell (the twin's finer cell step, and no soil).
+// again. Until then the seed stays in phase Cell (the twin's cell step, and no soil).
 // Release time, position, velocity and spin are that state's. Units SI.
 
 #include "machines/cell_wheel.h"
