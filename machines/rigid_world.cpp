@@ -36,6 +36,8 @@ SurfacePairMapping mapSeedAndSurface(const ContactPairCoefficients& seed_seed,
 
 namespace {
 
+constexpr double kMachinePartMargin = 5.0e-5; // m
+
 btVector3 toBullet(const Eigen::Vector3d& v) {
   return {v.x(), v.y(), v.z()};
 }
@@ -87,6 +89,23 @@ struct RigidWorld::Impl {
   btRigidBody& seed(BodyHandle handle) {
     assert(handle >= 0 && static_cast<size_t>(handle) < seeds.size());
     return *seeds[static_cast<size_t>(handle)];
+  }
+
+  // A body moved by the machine: infinite mass, posed through its motion state.
+  KinematicHandle addKinematic(std::unique_ptr<btCollisionShape> shape, const btTransform& pose,
+                               const BulletMaterial& material) {
+    auto motion = std::make_unique<btDefaultMotionState>(pose);
+    btRigidBody::btRigidBodyConstructionInfo info(0.0, motion.get(), shape.get());
+    auto body = std::make_unique<btRigidBody>(info);
+    applyMaterial(*body, material);
+    body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    body->setActivationState(DISABLE_DEACTIVATION);
+    world.addRigidBody(body.get());
+    kinematic_bodies.push_back(body.get());
+    kinematic_motions.push_back(std::move(motion));
+    shapes.push_back(std::move(shape));
+    static_bodies.push_back(std::move(body));
+    return static_cast<KinematicHandle>(kinematic_bodies.size() - 1);
   }
 
   void addStatic(std::unique_ptr<btCollisionShape> shape, const btTransform& pose,
@@ -152,20 +171,8 @@ KinematicHandle RigidWorld::addKinematicBox(const Eigen::Vector3d& half_extents,
                                             const Eigen::Vector3d& centre,
                                             const Eigen::Quaterniond& orientation,
                                             const BulletMaterial& material) {
-  auto shape = std::make_unique<btBoxShape>(toBullet(half_extents));
-  auto motion =
-      std::make_unique<btDefaultMotionState>(btTransform(toBullet(orientation), toBullet(centre)));
-  btRigidBody::btRigidBodyConstructionInfo info(0.0, motion.get(), shape.get());
-  auto body = std::make_unique<btRigidBody>(info);
-  applyMaterial(*body, material);
-  body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
-  body->setActivationState(DISABLE_DEACTIVATION);
-  impl_->world.addRigidBody(body.get());
-  impl_->kinematic_bodies.push_back(body.get());
-  impl_->kinematic_motions.push_back(std::move(motion));
-  impl_->shapes.push_back(std::move(shape));
-  impl_->static_bodies.push_back(std::move(body));
-  return static_cast<KinematicHandle>(impl_->kinematic_bodies.size() - 1);
+  return impl_->addKinematic(std::make_unique<btBoxShape>(toBullet(half_extents)),
+                             btTransform(toBullet(orientation), toBullet(centre)), material);
 }
 
 void RigidWorld::moveKinematic(KinematicHandle box, const Eigen::Vector3d& centre) {
@@ -176,6 +183,53 @@ void RigidWorld::moveKinematic(KinematicHandle box, const Eigen::Vector3d& centr
   motion.getWorldTransform(pose);
   pose.setOrigin(toBullet(centre));
   motion.setWorldTransform(pose);
+}
+
+KinematicHandle RigidWorld::addKinematicCompound(const std::vector<CompoundPart>& parts,
+                                                 const Eigen::Vector3d& origin,
+                                                 const Eigen::Quaterniond& orientation,
+                                                 const BulletMaterial& material) {
+  assert(!parts.empty());
+  auto compound = std::make_unique<btCompoundShape>(true);
+  for (const CompoundPart& part : parts) {
+    std::unique_ptr<btCollisionShape> child;
+    if (part.shape == PartShape::Box)
+      child = std::make_unique<btBoxShape>(toBullet(part.half_extents));
+    else
+      child = std::make_unique<btCylinderShape>(toBullet(part.half_extents));
+    // Bullet keeps a convex part's surface at its extents and rounds its edges with the
+    // collision margin (by default a tenth of the smallest half extent here). A 0.05 mm
+    // margin keeps the guard's end and the fin tips sharp at the seed's millimetre scale.
+    child->setMargin(kMachinePartMargin);
+    compound->addChildShape(btTransform(toBullet(part.orientation), toBullet(part.centre)),
+                            child.get());
+    impl_->shapes.push_back(std::move(child));
+  }
+  return impl_->addKinematic(std::move(compound),
+                             btTransform(toBullet(orientation), toBullet(origin)), material);
+}
+
+void RigidWorld::moveKinematic(KinematicHandle body, const Eigen::Vector3d& origin,
+                               const Eigen::Quaterniond& orientation) {
+  impl_->kinematic_motions[static_cast<size_t>(body)]->setWorldTransform(
+      btTransform(toBullet(orientation), toBullet(origin)));
+}
+
+bool RigidWorld::touches(BodyHandle seed, KinematicHandle body) const {
+  const btCollisionObject* seed_object = impl_->seeds[static_cast<size_t>(seed)].get();
+  const btCollisionObject* machine = impl_->kinematic_bodies[static_cast<size_t>(body)];
+  const btCollisionDispatcher& dispatcher = impl_->dispatcher;
+  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
+    const bool pair = (manifold->getBody0() == seed_object && manifold->getBody1() == machine) ||
+                      (manifold->getBody0() == machine && manifold->getBody1() == seed_object);
+    if (!pair)
+      continue;
+    for (int p = 0; p < manifold->getNumContacts(); ++p)
+      if (manifold->getContactPoint(p).getDistance() <= 0.0)
+        return true;
+  }
+  return false;
 }
 
 BodyHandle RigidWorld::addSeed(const SeedBodyDescription& description) {
