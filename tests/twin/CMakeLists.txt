@@ -19,6 +19,7 @@ add_executable(twin_tests
   config/variety_config_test.cpp
   diagnose/diagnose_command_test.cpp
   diagnose/diagnosis_test.cpp
+  diagnose/diagnosis_report_test.cpp
   diagnose/measured_data_test.cpp
   progress_test.cpp
   cli_test.cpp

@@ -15,6 +15,7 @@
 #include "twin/strip_experiment.h"
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
@@ -101,6 +102,8 @@ std::vector<std::string> confirmNamedCause(const DiagnoseOptions& options,
     failed.conditions = conditions;
     failed.observables_used = used;
     failed.failure = error.what();
+    failed.baseline_error.assign(diagnosis.observables.size(), std::nan(""));
+    failed.extended_error = failed.baseline_error;
     diagnosis.confirmation = failed;
   }
   return notes;
