@@ -68,6 +68,12 @@ endif()
 add_executable(twin_diagnose_tests diagnose/strip_diagnosis_test.cpp)
 target_link_libraries(twin_diagnose_tests PRIVATE seedtwin::twin GTest::gtest_main seedtwin_warnings)
 gtest_discover_tests(twin_diagnose_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 900)
+# A second hidden effect, kept out of CI's 20 minutes (label long).
+add_executable(twin_diagnose_long_tests diagnose/strip_diagnosis_long_test.cpp)
+target_link_libraries(twin_diagnose_long_tests PRIVATE seedtwin::twin GTest::gtest_main
+                                                       seedtwin_warnings)
+gtest_discover_tests(twin_diagnose_long_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long
+                     TIMEOUT 900)
 
 # The geometric metering wheel against the kinematic one (Bullet only, bare belt).
 add_executable(twin_wheel_tests cell_wheel_ride_test.cpp)
