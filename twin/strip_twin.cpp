@@ -48,6 +48,12 @@ struct TrackedSeed {
   CellRide cell_ride; // geometric wheel (twin/cell_wheel_ride.h)
 };
 
+// A seed Bullet moves: riding in a cell, in flight or on the soil (not yet released, nor
+// frozen at rest).
+bool isBulletBody(SeedPhase phase) {
+  return phase == SeedPhase::Cell || phase == SeedPhase::Flight || phase == SeedPhase::Soil;
+}
+
 double lowestPoint(const SeedBody& body, const machines::RigidBodyState& state) {
   double lowest = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < body.shape.centres.size(); ++i)
@@ -97,8 +103,7 @@ public:
     }
     StripRunResult result;
     for (TrackedSeed& seed : seeds_) {
-      if (seed.phase == SeedPhase::Cell || seed.phase == SeedPhase::Flight ||
-          seed.phase == SeedPhase::Soil)
+      if (isBulletBody(seed.phase))
         recordFinalState(seed, world_.state(seed.handle), context.time);
       result.seeds.push_back(seed.outcome);
     }
@@ -313,8 +318,7 @@ private:
   void applyWrenchesToBullet(const StepContext& context) {
     const machines::EffectsSettings& effects = layout_.effects;
     for (TrackedSeed& seed : seeds_) {
-      if (seed.phase != SeedPhase::Cell && seed.phase != SeedPhase::Flight &&
-          seed.phase != SeedPhase::Soil)
+      if (!isBulletBody(seed.phase))
         continue;
       Vector3d force = seed.soil_force;
       const Vector3d torque = seed.soil_torque;
