@@ -33,3 +33,10 @@ target_link_libraries(diagnose_confusion PRIVATE seedtwin::twin CLI11::CLI11 see
 add_custom_target(bench_twin
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/twin_cost.sh $<TARGET_FILE:seedtwin>
   DEPENDS seedtwin USES_TERMINAL VERBATIM)
+
+# State hashes of the soil_bed workloads, settled and shaken, at 1 and 2 threads: the check
+# that a change to the force loop keeps the results bit for bit.
+add_executable(soil_bed_hash soil_bed_hash.cpp)
+target_link_libraries(soil_bed_hash PRIVATE seedtwin::soil seedtwin_warnings)
+target_compile_definitions(soil_bed_hash PRIVATE
+  SEEDTWIN_BENCH_CACHE_DIR="${CMAKE_BINARY_DIR}/bench/beds")
