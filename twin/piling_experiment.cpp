@@ -5,6 +5,7 @@
 #include "seeds/random.h"
 #include "seeds/seed_lot.h"
 #include "twin/analysis/angle_of_repose.h"
+#include "twin/rigid_soil.h"
 #include "twin/seed_body.h"
 
 #include <algorithm>
@@ -28,14 +29,6 @@ std::uint64_t replicateSeed(std::uint64_t seed, int replicate) {
   return seeds::splitmix64(seed + 0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(replicate));
 }
 
-double highestTop(const SeedBody& body, const machines::RigidBodyState& state) {
-  double top = -std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < body.shape.centres.size(); ++i)
-    top = std::max(top, (state.position + state.orientation * body.shape.centres[i]).z() +
-                            body.shape.radii[i]);
-  return top;
-}
-
 } // namespace
 
 PileRecord runPile(const Layout& layout, const SeedSpecies& species, std::uint64_t seed,
@@ -45,7 +38,16 @@ PileRecord runPile(const Layout& layout, const SeedSpecies& species, std::uint64
   std::mt19937_64 random(seed);
   machines::RigidWorld world(machines::RigidWorldSettings{.gravity = {0.0, 0.0, -9.81}});
   const machines::ContactPairCoefficients seed_seed = contactCoefficients(species.seed_seed);
-  const machines::ContactPairCoefficients seed_soil = contactCoefficients(species.seed_soil);
+  // The heap rests on the twin's rigid soil (twin/rigid_soil.h), the surface of its rigid
+  // fidelity: Table 9's sliding friction with the restitution and rolling friction fitted to
+  // the paper's bounce, and the seed-soil adhesion as a pull-off force. Table 9's own rolling
+  // friction (0.011) belongs to the EEPA contact with 1 mm grains, where the crater and the
+  // adhesion hold a seed; on a plane it lets the seeds that leave the box roll away, and no
+  // heap forms (docs/validation.md).
+  const machines::ContactPairCoefficients seed_soil = rigidSoilCoefficients(
+      layout.tray.rigid, species.seed_soil.sliding_friction,
+      layout.effects.rolling_resistance.enabled ? layout.effects.rolling_resistance.multiplier
+                                                : 1.0);
   const seeds::SeedModel model = seeds::meanSeedModel(species.variety, seedShapeModel(layout));
   const double mean_radius = std::cbrt(model.mass.volume * 3.0 / (4.0 * std::numbers::pi));
   const machines::SurfacePairMapping soil =
@@ -53,6 +55,8 @@ PileRecord runPile(const Layout& layout, const SeedSpecies& species, std::uint64
   const machines::SurfacePairMapping walls =
       machines::mapSeedAndSurface(seed_seed, kSeedWall, mean_radius);
   world.addStaticPlane({0.0, 0.0, 1.0}, 0.0, soil.surface);
+  const double pull_off_force = rigidSoilPullOff(species.seed_soil.surface_energy, mean_radius,
+                                                 layout.soil.particle_diameter);
   machines::LoadingBox box(box_settings, world, walls.surface);
 
   const auto lot =
@@ -83,6 +87,10 @@ PileRecord runPile(const Layout& layout, const SeedSpecies& species, std::uint64
   double slow_since = -1.0;
   while (time < layout.run.time_limit) {
     box.step(time + dt);
+    if (pull_off_force > 0.0)
+      for (size_t i = 0; i < handles.size(); ++i)
+        if (lowestPoint(bodies[i], world.state(handles[i])) < kRigidSoilTouchGap)
+          world.applyWrench(handles[i], {0.0, 0.0, -pull_off_force}, Eigen::Vector3d::Zero());
     world.step(dt);
     time += dt;
     ++record.steps;
@@ -113,7 +121,7 @@ PileRecord runPile(const Layout& layout, const SeedSpecies& species, std::uint64
     const machines::RigidBodyState state = world.state(handles[i]);
     // The central third across the box: the side edges of the heap slump sideways.
     if (std::abs(state.position.y()) < box_settings.width / 6.0)
-      tops.push_back({state.position.x(), highestTop(bodies[i], state)});
+      tops.push_back({state.position.x(), highestPoint(bodies[i], state)});
     if (state.position.x() > box_settings.length)
       ++record.seeds_out;
   }
@@ -123,6 +131,7 @@ PileRecord runPile(const Layout& layout, const SeedSpecies& species, std::uint64
   record.angle = angle.angle;
   record.bins_fitted = angle.bins_fitted;
   record.peak_height = angle.peak_height;
+  record.profile = angle.profile;
   record.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return record;
@@ -149,6 +158,19 @@ std::string pilesCsvRows(const std::string& variety, const PilingRun& run) {
   for (const PileRecord& pile : run.piles)
     rows += fmt::format("{},{},{:.3f}\n", variety, pile.replicate,
                         pile.angle * 180.0 / std::numbers::pi);
+  return rows;
+}
+
+std::string heapProfilesCsvHeader() {
+  return "variety,replicate,distance_mm,height_mm\n";
+}
+
+std::string heapProfilesCsvRows(const std::string& variety, const PilingRun& run) {
+  std::string rows;
+  for (const PileRecord& pile : run.piles)
+    for (const analysis::HeapSurfacePoint& point : pile.profile)
+      rows += fmt::format("{},{},{:.3f},{:.3f}\n", variety, pile.replicate, point.distance * 1e3,
+                          point.height * 1e3);
   return rows;
 }
 

@@ -3,15 +3,20 @@
 // (machines/loading_box.h) flow out when the insert plate is lifted and form a heap on the
 // soil; its angle of repose (twin/analysis/angle_of_repose.h) is the calibration target.
 //
-// Fidelity: the heap rests on the soil surface as a rigid plane with the seed-soil sliding
-// and rolling friction and restitution (the values the paper calibrates with this test,
-// Tables 4-9), through Bullet like every seed-seed and seed-wall contact. The EEPA bed is not
-// used under the heap: a heap of a few hundred seeds would need a soil window per seed and
-// the paper's calibration varies exactly the friction coefficients this plane carries. The
-// soil's compliance and adhesion do not enter the angle here; the report states this.
+// Fidelity: the heap rests on the twin's rigid soil (twin/rigid_soil.h), the surface of its
+// rigid fidelity: the seed-soil sliding friction (Table 9, the factor the paper calibrates
+// with this test), the restitution and rolling friction of tray.rigid (fitted to the paper's
+// bounce) and the seed-soil adhesion as a pull-off force while a seed touches it. Seed-seed
+// and seed-wall contacts go through Bullet. The EEPA bed is not used under the heap: a heap
+// of a few hundred seeds would need a soil window per seed. Table 9's rolling friction
+// (0.011) is an EEPA micro-parameter for 1 mm grains, whose craters and adhesion hold a seed;
+// on a plane it let the seeds that left the box roll away and no heap formed
+// (docs/validation.md). Vary tray.rigid.rolling_friction to vary the base's rolling
+// resistance.
 // Units SI.
 
 #include "machines/loading_box.h"
+#include "twin/analysis/angle_of_repose.h"
 #include "twin/strip_twin.h"
 
 #include <cstdint>
@@ -29,6 +34,9 @@ struct PileRecord {
   bool settled = false;     // every seed came to rest before run.time_limit_s
   double wall_seconds = 0.0;
   long long steps = 0;
+  // The surface profile the angle was fitted to: highest seed top per bin along the outflow
+  // from the box's back wall (twin/analysis/angle_of_repose.h).
+  std::vector<analysis::HeapSurfacePoint> profile = {};
 };
 
 struct PilingRun {
@@ -45,5 +53,8 @@ PilingRun runPilingTest(const Layout& layout, const SeedSpecies& species,
 
 std::string pilesCsvHeader();
 std::string pilesCsvRows(const std::string& variety, const PilingRun& run);
+// heap_profiles.csv: variety, replicate, distance_mm, height_mm (one row per profile bin).
+std::string heapProfilesCsvHeader();
+std::string heapProfilesCsvRows(const std::string& variety, const PilingRun& run);
 
 } // namespace seedtwin

@@ -12,9 +12,22 @@
 // gamma = 0.5 J/m^2 (Table 9) this is 1.0 mN, about 0.4 seed weights; it adds to the normal
 // force, so to the sliding and rolling resistance, and it holds slow bounces down.
 
+#include "machines/rigid_world.h"
+#include "machines/seedbed_belt_settings.h"
+
 #include <numbers>
 
 namespace seedtwin {
+
+// Bullet's seed-soil coefficients at the rigid fidelity: the effective restitution and
+// rolling friction fitted to the paper's SN42 bounce (tray.rigid, docs/fidelity.md) with the
+// pair's sliding friction (paper Table 9); `rolling_multiplier` is the rolling-resistance
+// effect's factor (1 when it is off). The piling test's heap rests on the same surface.
+inline machines::ContactPairCoefficients
+rigidSoilCoefficients(const machines::RigidSoilContact& rigid, double sliding_friction,
+                      double rolling_multiplier = 1.0) {
+  return {rigid.restitution, sliding_friction, rigid.rolling_friction * rolling_multiplier};
+}
 
 // N, pulling the seed into the soil while it touches it.
 inline double rigidSoilPullOff(double surface_energy, double seed_radius, double grain_diameter) {

@@ -1,5 +1,8 @@
 #include "twin/seed_body.h"
 
+#include <algorithm>
+#include <limits>
+
 #include "seeds/sphere_body.h"
 
 #include <cmath>
@@ -49,6 +52,22 @@ machines::SeedBodyDescription bulletSeed(const SeedBody& body,
   description.initial = body_frame_state;
   description.initial.orientation = body_frame_state.orientation * body.principal_to_body;
   return description;
+}
+
+double lowestPoint(const SeedBody& body, const machines::RigidBodyState& state) {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < body.shape.centres.size(); ++i)
+    lowest = std::min(lowest, (state.position + state.orientation * body.shape.centres[i]).z() -
+                                  body.shape.radii[i]);
+  return lowest;
+}
+
+double highestPoint(const SeedBody& body, const machines::RigidBodyState& state) {
+  double highest = -std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < body.shape.centres.size(); ++i)
+    highest = std::max(highest, (state.position + state.orientation * body.shape.centres[i]).z() +
+                                    body.shape.radii[i]);
+  return highest;
 }
 
 } // namespace seedtwin

@@ -29,6 +29,10 @@ SeedBody makeSeedBody(const seeds::SeedModel& mean_model, double scale, double d
 // Bullet's contact takes them.
 machines::ContactPairCoefficients contactCoefficients(const soil::EepaParameters& pair);
 
+// Height of the seed's lowest and highest surface point at `state` (principal frame), m.
+double lowestPoint(const SeedBody& body, const machines::RigidBodyState& state);
+double highestPoint(const SeedBody& body, const machines::RigidBodyState& state);
+
 machines::SeedBodyDescription bulletSeed(const SeedBody& body,
                                          const machines::BulletMaterial& material,
                                          const machines::RigidBodyState& body_frame_state);

@@ -54,14 +54,6 @@ bool isBulletBody(SeedPhase phase) {
   return phase == SeedPhase::Cell || phase == SeedPhase::Flight || phase == SeedPhase::Soil;
 }
 
-double lowestPoint(const SeedBody& body, const machines::RigidBodyState& state) {
-  double lowest = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < body.shape.centres.size(); ++i)
-    lowest = std::min(lowest, (state.position + state.orientation * body.shape.centres[i]).z() -
-                                  body.shape.radii[i]);
-  return lowest;
-}
-
 // Where a ballistic seed from this release first reaches the surface z = 0 (flat tray).
 Vector2d ballisticLanding(const machines::SeedRelease& release, double drop, double gravity) {
   const double vz = release.velocity.z();
@@ -198,9 +190,8 @@ private:
   void buildRigidSoil(const machines::ContactPairCoefficients& seed_seed, double seed_radius) {
     const machines::RigidSoilContact& rigid = layout_.tray.rigid;
     const machines::RollingResistanceEffect& rolling = layout_.effects.rolling_resistance;
-    const machines::ContactPairCoefficients seed_soil{
-        rigid.restitution, species_.seed_soil.sliding_friction,
-        rigid.rolling_friction * (rolling.enabled ? rolling.multiplier : 1.0)};
+    const machines::ContactPairCoefficients seed_soil = rigidSoilCoefficients(
+        rigid, species_.seed_soil.sliding_friction, rolling.enabled ? rolling.multiplier : 1.0);
     materials_ = machines::mapSeedAndSurface(seed_seed, seed_soil, seed_radius);
     dem_step_ = layout_.run.flight_step;
     pull_off_force_ = rigidSoilPullOff(species_.seed_soil.surface_energy, seed_radius,

@@ -4,6 +4,7 @@
 #include "twin/cli/run_support.h"
 #include "twin/io/output_set.h"
 #include "twin/piling_experiment.h"
+#include "twin/plots/chart.h"
 #include "twin/strip_experiment.h"
 
 #include <cmath>
@@ -22,17 +23,36 @@ int runPiling(const RunOptions& options, CommandContext& context) {
   const Layout& layout = experiment.layout.bound.settings;
   const std::string variety = experiment.variety.seed.name;
   const SeedSpecies species = experiment.species();
-  context.logger->info("piling test: {} seeds of {} in a {:.0f} x {:.0f} mm box, {} heap(s); "
-                       "seed-soil sliding {:.3f}, rolling {:.3f}",
+  context.logger->info("piling test: {} seeds of {} in a {:.0f} x {:.0f} mm box, {} heap(s) on "
+                       "the rigid soil: sliding friction {:.3f} (seed_soil), restitution {:.3f} "
+                       "and rolling friction {:.3f} (tray.rigid)",
                        layout.piling.seed_count, variety, layout.piling.length * 1e3,
                        layout.piling.width * 1e3, layout.piling.replicates,
-                       species.seed_soil.sliding_friction, species.seed_soil.rolling_friction);
+                       species.seed_soil.sliding_friction, layout.tray.rigid.restitution,
+                       layout.tray.rigid.rolling_friction);
   TwinRunOptions twin_options;
   twin_options.threads = context.threads;
   twin_options.seed = context.seed;
   const PilingRun run = runPilingTest(layout, species, twin_options);
   io::OutputSet output(options.out);
   output.stageText("piles.csv", pilesCsvHeader() + pilesCsvRows(variety, run));
+  output.stageText("heap_profiles.csv",
+                   heapProfilesCsvHeader() + heapProfilesCsvRows(variety, run));
+  // The profiles side by side: whether a heap formed is seen at a glance.
+  plots::ChartPanel panel{variety + ": heap surface profiles",
+                          "distance from the box's back wall, mm",
+                          "highest seed top, mm",
+                          {}};
+  for (const PileRecord& pile : run.piles) {
+    plots::ChartSeries series{
+        fmt::format("heap {} ({:.1f} deg)", pile.replicate, pile.angle * 180.0 / std::numbers::pi),
+        {}};
+    for (const analysis::HeapSurfacePoint& point : pile.profile)
+      series.points.push_back({point.distance * 1e3, point.height * 1e3, 0.0});
+    panel.series.push_back(series);
+  }
+  plots::writeChart({panel}, output.stagePath("heap_profiles.png"),
+                    output.stagePath("heap_profiles.svg"));
   output.commit();
   double mean = 0.0;
   for (const PileRecord& pile : run.piles) {
@@ -43,7 +63,8 @@ int runPiling(const RunOptions& options, CommandContext& context) {
                              pile.settled ? "" : " NOT SETTLED");
     mean += pile.angle / static_cast<double>(run.piles.size());
   }
-  std::cout << fmt::format("{}: mean angle of repose {:.2f} deg; results in {}/piles.csv\n",
+  std::cout << fmt::format("{}: mean angle of repose {:.2f} deg; results in {}/piles.csv, profiles "
+                           "in heap_profiles.png\n",
                            variety, mean * 180.0 / std::numbers::pi, options.out);
   for (const PileRecord& pile : run.piles)
     if (!pile.settled)

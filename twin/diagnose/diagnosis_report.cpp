@@ -112,6 +112,40 @@ std::vector<std::string> diagnosisFactors(const Diagnosis& diagnosis) {
   return factors;
 }
 
+// Section 5: the named cause simulated again at the confirming fidelity, or why that stopped.
+std::string confirmationMarkdown(const Diagnosis& diagnosis, const Confirmation& confirmation) {
+  std::string md =
+      fmt::format("\n## 5. Confirmation at the {} fidelity\n\n", confirmation.fidelity);
+  std::string labels;
+  for (std::size_t c : confirmation.conditions)
+    labels += (labels.empty() ? "" : ", ") + diagnosis.conditions[c].label;
+  if (!confirmation.failure.empty())
+    return md + fmt::format("The confirming simulations at {} stopped, so the cause is **not "
+                            "confirmed**: {}\n",
+                            labels, confirmation.failure);
+  md += fmt::format(
+      "{} at its fitted value against the baseline, both simulated again at the {} fidelity "
+      "({} runs) at {}: chi^2 {:.1f} (extended) against {:.1f} (baseline). **{}**\n\n"
+      "| observable | baseline error | extended error | gain fraction |\n|---|---|---|---|\n",
+      reportedCandidate(diagnosis)->candidate.effect, confirmation.fidelity,
+      confirmation.simulations, labels, confirmation.extended_chi2, confirmation.baseline_chi2,
+      confirmation.confirmed ? "Confirmed: the extended model agrees better there too."
+                             : "Not confirmed: at this fidelity the effect does not improve "
+                               "the agreement, so the screening's cause is in doubt.");
+  for (std::size_t k = 0; k < diagnosis.observables.size(); ++k) {
+    if (!confirmation.observables_used[k])
+      continue;
+    const Observable& observable = diagnosis.observables[k];
+    const double baseline = shown(observable, confirmation.baseline_error[k]);
+    const double extended = shown(observable, confirmation.extended_error[k]);
+    md += fmt::format(
+        "| {} ({}) | {} | {} | {} |\n", observable.name, observable.unit, cell(baseline),
+        cell(extended),
+        baseline > 0.0 ? fmt::format("{:.0f} %", 100.0 * (baseline - extended) / baseline) : "-");
+  }
+  return md;
+}
+
 std::vector<plots::ChartPanel> residualPanels(const Diagnosis& diagnosis,
                                               const std::string& factor) {
   const CandidateResult* candidate = reportedCandidate(diagnosis);
@@ -228,38 +262,8 @@ std::string diagnosisMarkdown(const Diagnosis& diagnosis, const ReportContext& c
           baseline > 0.0 ? fmt::format("{:.0f} %", 100.0 * (baseline - extended) / baseline) : "-");
     }
   }
-  if (const std::optional<Confirmation>& confirmation = diagnosis.confirmation) {
-    md += fmt::format("\n## 5. Confirmation at the {} fidelity\n\n", confirmation->fidelity);
-    std::string labels;
-    for (std::size_t c : confirmation->conditions)
-      labels += (labels.empty() ? "" : ", ") + diagnosis.conditions[c].label;
-    if (!confirmation->failure.empty()) {
-      md += fmt::format("The confirming simulations at {} stopped, so the cause is **not "
-                        "confirmed**: {}\n",
-                        labels, confirmation->failure);
-      return md;
-    }
-    md += fmt::format(
-        "{} at its fitted value against the baseline, both simulated again at the {} fidelity "
-        "({} runs) at {}: chi^2 {:.1f} (extended) against {:.1f} (baseline). **{}**\n\n"
-        "| observable | baseline error | extended error | gain fraction |\n|---|---|---|---|\n",
-        reportedCandidate(diagnosis)->candidate.effect, confirmation->fidelity,
-        confirmation->simulations, labels, confirmation->extended_chi2, confirmation->baseline_chi2,
-        confirmation->confirmed ? "Confirmed: the extended model agrees better there too."
-                                : "Not confirmed: at this fidelity the effect does not improve "
-                                  "the agreement, so the screening's cause is in doubt.");
-    for (std::size_t k = 0; k < diagnosis.observables.size(); ++k) {
-      if (!confirmation->observables_used[k])
-        continue;
-      const Observable& observable = diagnosis.observables[k];
-      const double baseline = shown(observable, confirmation->baseline_error[k]);
-      const double extended = shown(observable, confirmation->extended_error[k]);
-      md += fmt::format(
-          "| {} ({}) | {} | {} | {} |\n", observable.name, observable.unit, cell(baseline),
-          cell(extended),
-          baseline > 0.0 ? fmt::format("{:.0f} %", 100.0 * (baseline - extended) / baseline) : "-");
-    }
-  }
+  if (diagnosis.confirmation)
+    md += confirmationMarkdown(diagnosis, *diagnosis.confirmation);
   return md;
 }
 
