@@ -8,6 +8,7 @@
 
 #include "twin/strip_experiment.h"
 #include "twin/strip_report.h"
+#include "twin_fixture.h"
 
 #include <gtest/gtest.h>
 
@@ -17,10 +18,8 @@ namespace {
 StripSummary bareBeltStrip(std::vector<std::string> overrides, std::uint64_t seed = 3,
                            StripRunResult* result_out = nullptr) {
   overrides.insert(overrides.begin(), "belt.surface=bare_belt");
-  const StripExperiment experiment = loadStripExperiment("", overrides);
-  const Layout& layout = experiment.layout.bound.settings;
-  const StripRunResult result =
-      runStripTwin(layout, experiment.species(), {}, {.threads = 1, .seed = seed, .progress = {}});
+  Layout layout;
+  const StripRunResult result = testing::stripRun(overrides, seed, &layout);
   if (result_out != nullptr)
     *result_out = result;
   return summariseStrip(layout, result);

@@ -18,6 +18,7 @@
 
 #include "twin/strip_experiment.h"
 #include "twin/strip_report.h"
+#include "twin_fixture.h"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -29,9 +30,7 @@ namespace {
 
 StripRunResult rigidSoilStrip(std::vector<std::string> overrides) {
   overrides.insert(overrides.begin(), {"tray.soil_model=rigid", "wheel.rows_y_mm=[0]"});
-  const StripExperiment experiment = loadStripExperiment("", overrides);
-  const Layout& layout = experiment.layout.bound.settings;
-  return runStripTwin(layout, experiment.species(), {}, {.threads = 1, .seed = 11, .progress = {}});
+  return testing::stripRun(overrides, 11);
 }
 
 double meanOf(const StripRunResult& result, double (*value)(const SeedOutcome&)) {

@@ -33,6 +33,18 @@ inline PatchProvider testPatches() {
   };
 }
 
+// A strip run of the built-in bench with `overrides` on one thread (runs that never reach the
+// DEM soil: bare belt or rigid soil, so no patch provider is needed).
+inline StripRunResult stripRun(const std::vector<std::string>& overrides, std::uint64_t seed,
+                               Layout* layout_out = nullptr) {
+  const StripExperiment experiment = benchExperiment(overrides);
+  const Layout& layout = experiment.layout.bound.settings;
+  if (layout_out != nullptr)
+    *layout_out = layout;
+  return runStripTwin(layout, experiment.species(), {},
+                      {.threads = 1, .seed = seed, .progress = {}});
+}
+
 // One seed released at rest `height` above the soil at (x, y), in a given orientation.
 inline PlannedSeed droppedSeed(double x, double y, double height,
                                const Eigen::Quaterniond& orientation) {
@@ -46,8 +58,7 @@ inline PlannedSeed droppedSeed(double x, double y, double height,
 // SN42 (or the layout's variety) dropped from `height` onto the tray at x = 250 mm, landing
 // flat (impact along T), with `horizontal_speed` along x.
 inline StripRunResult dropSeed(const std::vector<std::string>& overrides, double height,
-                               double horizontal_speed, const PatchProvider& patches,
-                               int threads) {
+                               double horizontal_speed, const PatchProvider& patches, int threads) {
   const StripExperiment experiment = benchExperiment(overrides);
   std::mt19937_64 random(5);
   PlannedSeed seed = droppedSeed(
