@@ -72,6 +72,7 @@ std::vector<Observable> stripObservables(bool with_impacts) {
     observables.push_back({"roll_along", "mm", 1e3, kStatisticFloor});
     observables.push_back({"roll_lateral_sd", "mm", 1e3, kStatisticFloor});
     observables.push_back({"impact_lateral_sd", "mm", 1e3, kStatisticFloor});
+    observables.push_back({"impact_x_mean", "mm", 1e3, kStatisticFloor});
   }
   return observables;
 }
@@ -94,16 +95,21 @@ std::vector<double> stripReplicateStatistics(const std::vector<StripSeedPosition
     std::vector<double> roll_along;
     std::vector<double> roll_lateral;
     std::vector<double> impact_lateral;
+    std::vector<double> impact_along;
     for (const StripSeedPosition& seed : seeds) {
       if (!seed.impact)
         continue;
       roll_along.push_back(seed.position.x() - seed.impact->x());
       roll_lateral.push_back(seed.position.y() - seed.impact->y());
       impact_lateral.push_back(seed.impact->y());
+      impact_along.push_back(seed.impact->x());
     }
     statistics.push_back(mean(roll_along));
     statistics.push_back(standardDeviation(roll_lateral));
     statistics.push_back(standardDeviation(impact_lateral));
+    // x_mean minus roll_along, but without the roll's scatter: the flight's shift along
+    // travel (air drag, release timing) shows here above the noise that rolling adds to x_mean.
+    statistics.push_back(mean(impact_along));
   }
   return statistics;
 }
