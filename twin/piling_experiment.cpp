@@ -149,6 +149,17 @@ PilingRun runPilingTest(const Layout& layout, const SeedSpecies& species,
   return run;
 }
 
+std::string pilingIgnoredKeyReason(const std::string& key) {
+  if (key == "seed_soil.rolling_friction")
+    return "the heap rests on the rigid soil, whose rolling friction is "
+           "tray.rigid.rolling_friction";
+  if (key == "seed_soil.restitution")
+    return "the heap rests on the rigid soil, whose restitution is tray.rigid.restitution";
+  if (key.starts_with("soil.") && key != "soil.particle_diameter_mm")
+    return "the heap rests on the rigid soil, not on the DEM bed";
+  return "";
+}
+
 std::string pilesCsvHeader() {
   return "variety,replicate,angle_deg\n";
 }

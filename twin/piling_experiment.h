@@ -51,6 +51,12 @@ PileRecord runPile(const Layout& layout, const SeedSpecies& species, std::uint64
 PilingRun runPilingTest(const Layout& layout, const SeedSpecies& species,
                         const TwinRunOptions& options);
 
+// Why the piling test does not read a layout key (empty when it may): the heap rests on the
+// rigid soil, so seed_soil's restitution and rolling friction and the DEM soil's keys (but
+// the grain size of the pull-off) do not enter it. `seedtwin calibrate` refuses such a factor,
+// whose response surface would be flat.
+std::string pilingIgnoredKeyReason(const std::string& key);
+
 std::string pilesCsvHeader();
 std::string pilesCsvRows(const std::string& variety, const PilingRun& run);
 // heap_profiles.csv: variety, replicate, distance_mm, height_mm (one row per profile bin).

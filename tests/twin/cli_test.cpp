@@ -101,6 +101,12 @@ TEST(Cli, CalibrateChecksEveryDesignRunBeforeBuildingAHeap) {
       "seed_soil.sliding_friction=0.7:0.01 --factor seed_soil.rolling_friction=0.01:0.5"));
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_THAT(result.err, HasSubstr("LOW < HIGH"));
+  // A key the heap does not read (it rests on the rigid soil): a flat response, refused.
+  result = runCommand(seedtwinCommand(
+      "-q calibrate configs/piling_test.yaml --target 19.79 --factor "
+      "seed_soil.sliding_friction=0.01:0.7 --factor seed_soil.rolling_friction=0.01:0.5"));
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_THAT(result.err, HasSubstr("tray.rigid.rolling_friction"));
 }
 
 TEST(Cli, BadArgumentsExitTwo) {

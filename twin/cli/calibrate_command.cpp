@@ -55,6 +55,12 @@ int runCalibrate(const CalibrateOptions& options, CommandContext& context) {
       throw std::invalid_argument("calibrate needs a piling_test layout (experiment.kind: "
                                   "piling_test), e.g. configs/piling_test.yaml");
   }
+  for (const doe::Factor& factor : design.factors)
+    if (const std::string reason = pilingIgnoredKeyReason(factor.name); !reason.empty())
+      throw std::invalid_argument(fmt::format(
+          "--factor {}: the piling test does not read this key ({}), so the angle would not "
+          "respond to it; calibrate a key the heap depends on",
+          factor.name, reason));
   int evaluations = 0;
   const int total = static_cast<int>(design.runs.size()) * options.replicates;
   const doe::Evaluator evaluate = [&](const std::vector<double>& natural, int replicate) {
