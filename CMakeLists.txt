@@ -7,6 +7,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(SEEDTWIN_BUILD_TESTS "Build the GoogleTest suites under tests/ and register them with ctest" ON)
+option(SEEDTWIN_BUILD_SLOW_TESTS
+  "Build the test executables whose tests all carry the ctest label slow or long" ON)
 option(SEEDTWIN_BUILD_BENCHMARKS "Build the Google Benchmark programs under bench/" ON)
 option(SEEDTWIN_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 

@@ -18,9 +18,11 @@ target_link_libraries(soil_tests PRIVATE seedtwin::soil GTest::gtest_main seedtw
 target_compile_definitions(soil_tests PRIVATE SEEDTWIN_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(soil_tests DISCOVERY_TIMEOUT 60)
 
-# Settle-based bed tests (seconds each): label `slow`, left out of the sanitizer pass.
-add_executable(soil_slow_tests
-  bed/bed_builder_test.cpp
-)
-target_link_libraries(soil_slow_tests PRIVATE seedtwin::soil GTest::gtest_main seedtwin_warnings)
-gtest_discover_tests(soil_slow_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)
+if(SEEDTWIN_BUILD_SLOW_TESTS)
+  # Settle-based bed tests (seconds each): label `slow`, left out of the sanitizer pass.
+  add_executable(soil_slow_tests
+    bed/bed_builder_test.cpp
+  )
+  target_link_libraries(soil_slow_tests PRIVATE seedtwin::soil GTest::gtest_main seedtwin_warnings)
+  gtest_discover_tests(soil_slow_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)
+endif()

@@ -51,62 +51,70 @@ gtest_discover_tests(twin_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_suppressions.txt")
 
 
-# `seedtwin sweep` under mpirun -n 1 and 2 against the serial sweep, when MPI is built in.
-# Label `slow` (six mpirun launches, 10-20 s): it also keeps them out of the sanitizer pass,
-# where Open MPI's allocations left at MPI_Finalize would be reported as leaks.
-if(SEEDTWIN_WITH_MPI AND MPIEXEC_EXECUTABLE)
-  add_executable(twin_mpi_tests sweep/mpi_sweep_test.cpp)
-  target_link_libraries(twin_mpi_tests PRIVATE GTest::gtest_main GTest::gmock seedtwin_warnings)
-  target_compile_definitions(twin_mpi_tests PRIVATE
-    SEEDTWIN_EXECUTABLE="$<TARGET_FILE:seedtwin>" SEEDTWIN_MPIEXEC="${MPIEXEC_EXECUTABLE}")
-  add_dependencies(twin_mpi_tests seedtwin)
-  gtest_discover_tests(twin_mpi_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 300)
-endif()
+# Executables whose tests are all labelled slow or long (SEEDTWIN_BUILD_SLOW_TESTS; the
+# sanitizer pass does not build them).
+if(SEEDTWIN_BUILD_SLOW_TESTS)
+  # `seedtwin sweep` under mpirun -n 1 and 2 against the serial sweep, when MPI is built in.
+  # Label `slow` (six mpirun launches, 10-20 s): it also keeps them out of the sanitizer pass,
+  # where Open MPI's allocations left at MPI_Finalize would be reported as leaks.
+  if(SEEDTWIN_WITH_MPI AND MPIEXEC_EXECUTABLE)
+    add_executable(twin_mpi_tests sweep/mpi_sweep_test.cpp)
+    target_link_libraries(twin_mpi_tests PRIVATE GTest::gtest_main GTest::gmock seedtwin_warnings)
+    target_compile_definitions(twin_mpi_tests PRIVATE
+      SEEDTWIN_EXECUTABLE="$<TARGET_FILE:seedtwin>" SEEDTWIN_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+    add_dependencies(twin_mpi_tests seedtwin)
+    gtest_discover_tests(twin_mpi_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 300)
+  endif()
 
-# The diagnosis on the twin: effects hidden in twin-made data must be found (about a minute
-# per diagnosis on 2 cores at the screening fidelity), label `slow`.
-add_executable(twin_diagnose_tests diagnose/strip_diagnosis_test.cpp)
-target_link_libraries(twin_diagnose_tests PRIVATE seedtwin::twin GTest::gtest_main seedtwin_warnings)
-gtest_discover_tests(twin_diagnose_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 900)
-# A second hidden effect, kept out of CI's 20 minutes (label long).
-add_executable(twin_diagnose_long_tests diagnose/strip_diagnosis_long_test.cpp)
-target_link_libraries(twin_diagnose_long_tests PRIVATE seedtwin::twin GTest::gtest_main
-                                                       seedtwin_warnings)
-gtest_discover_tests(twin_diagnose_long_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long
-                     TIMEOUT 900)
+  # The diagnosis on the twin: effects hidden in twin-made data must be found (about a minute
+  # per diagnosis on 2 cores at the screening fidelity), label `slow`.
+  add_executable(twin_diagnose_tests diagnose/strip_diagnosis_test.cpp)
+  target_link_libraries(twin_diagnose_tests PRIVATE seedtwin::twin GTest::gtest_main seedtwin_warnings)
+  gtest_discover_tests(twin_diagnose_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 900)
+  # A second hidden effect, kept out of CI's 20 minutes (label long).
+  add_executable(twin_diagnose_long_tests diagnose/strip_diagnosis_long_test.cpp)
+  target_link_libraries(twin_diagnose_long_tests PRIVATE seedtwin::twin GTest::gtest_main
+                                                         seedtwin_warnings)
+  gtest_discover_tests(twin_diagnose_long_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long
+                       TIMEOUT 900)
+endif()
 
 # The geometric metering wheel against the kinematic one (Bullet only, bare belt).
 add_executable(twin_wheel_tests cell_wheel_ride_test.cpp)
 target_link_libraries(twin_wheel_tests PRIVATE seedtwin::twin GTest::gtest_main seedtwin_warnings)
 gtest_discover_tests(twin_wheel_tests DISCOVERY_TIMEOUT 60)
 
-# The twin's acceptance tests on the EEPA soil bed. The straight-down drop (about 25 s) runs
-# in CI with label `slow`; the fully dynamic comparison bed and the 1-vs-2 thread soil rerun
-# take minutes each, carry label `long`, and run with `ctest --test-dir build -L long` (CI
-# leaves them out to stay under 20 minutes; README, Status). So does the throwing test on the
-# inclined plane (14 min; it fails today: on 15 degrees the seed rolls 508 mm and does not
-# stop, against the paper's 43 mm). The settled soil patch they share is built once, by a
-# setup test.
-add_executable(twin_physics_tests strip_twin_test.cpp)
-add_executable(twin_physics_long_tests strip_twin_long_test.cpp throwing_physics_test.cpp)
-foreach(physics_test twin_physics_tests twin_physics_long_tests)
-  target_link_libraries(${physics_test} PRIVATE seedtwin::twin GTest::gtest_main seedtwin_warnings)
-  target_compile_definitions(${physics_test} PRIVATE SEEDTWIN_BINARY_DIR="${PROJECT_BINARY_DIR}")
-endforeach()
-gtest_discover_tests(twin_physics_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES LABELS slow TIMEOUT 900 FIXTURES_REQUIRED twin_soil_patch)
-gtest_discover_tests(twin_physics_long_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES LABELS long TIMEOUT 3600 FIXTURES_REQUIRED twin_soil_patch)
-add_test(NAME twin_soil_patch_setup
-  COMMAND seedtwin -q run --set seeds.max_count=1 --set seeds.variety=SN42 --set run.time_limit_s=0.01
-          --cache ${PROJECT_BINARY_DIR}/test-soil-cache --out ${PROJECT_BINARY_DIR}/test-soil-patch-out)
-set_tests_properties(twin_soil_patch_setup PROPERTIES FIXTURES_SETUP twin_soil_patch LABELS slow TIMEOUT 900)
+# Executables whose tests are all labelled slow or long (SEEDTWIN_BUILD_SLOW_TESTS; the
+# sanitizer pass does not build them).
+if(SEEDTWIN_BUILD_SLOW_TESTS)
+  # The twin's acceptance tests on the EEPA soil bed. The straight-down drop (about 25 s) runs
+  # in CI with label `slow`; the fully dynamic comparison bed and the 1-vs-2 thread soil rerun
+  # take minutes each, carry label `long`, and run with `ctest --test-dir build -L long` (CI
+  # leaves them out to stay under 20 minutes; README, Status). So does the throwing test on the
+  # inclined plane (14 min; it fails today: on 15 degrees the seed rolls 508 mm and does not
+  # stop, against the paper's 43 mm). The settled soil patch they share is built once, by a
+  # setup test.
+  add_executable(twin_physics_tests strip_twin_test.cpp)
+  add_executable(twin_physics_long_tests strip_twin_long_test.cpp throwing_physics_test.cpp)
+  foreach(physics_test twin_physics_tests twin_physics_long_tests)
+    target_link_libraries(${physics_test} PRIVATE seedtwin::twin GTest::gtest_main seedtwin_warnings)
+    target_compile_definitions(${physics_test} PRIVATE SEEDTWIN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  endforeach()
+  gtest_discover_tests(twin_physics_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS slow TIMEOUT 900 FIXTURES_REQUIRED twin_soil_patch)
+  gtest_discover_tests(twin_physics_long_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS long TIMEOUT 3600 FIXTURES_REQUIRED twin_soil_patch)
+  add_test(NAME twin_soil_patch_setup
+    COMMAND seedtwin -q run --set seeds.max_count=1 --set seeds.variety=SN42 --set run.time_limit_s=0.01
+            --cache ${PROJECT_BINARY_DIR}/test-soil-cache --out ${PROJECT_BINARY_DIR}/test-soil-patch-out)
+  set_tests_properties(twin_soil_patch_setup PROPERTIES FIXTURES_SETUP twin_soil_patch LABELS slow TIMEOUT 900)
 
-# `seedtwin validate --quick` end to end (the twin on rigid soil, about 20 s): label slow.
-add_executable(twin_validate_tests validation/validate_command_test.cpp)
-target_link_libraries(twin_validate_tests PRIVATE GTest::gtest_main GTest::gmock yaml-cpp seedtwin_warnings)
-target_compile_definitions(twin_validate_tests PRIVATE
-  SEEDTWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  SEEDTWIN_EXECUTABLE="$<TARGET_FILE:seedtwin>")
-add_dependencies(twin_validate_tests seedtwin)
-gtest_discover_tests(twin_validate_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 600)
+  # `seedtwin validate --quick` end to end (the twin on rigid soil, about 20 s): label slow.
+  add_executable(twin_validate_tests validation/validate_command_test.cpp)
+  target_link_libraries(twin_validate_tests PRIVATE GTest::gtest_main GTest::gmock yaml-cpp seedtwin_warnings)
+  target_compile_definitions(twin_validate_tests PRIVATE
+    SEEDTWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SEEDTWIN_EXECUTABLE="$<TARGET_FILE:seedtwin>")
+  add_dependencies(twin_validate_tests seedtwin)
+  gtest_discover_tests(twin_validate_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 600)
+endif()
