@@ -73,6 +73,7 @@ std::vector<Observable> stripObservables(bool with_impacts) {
     observables.push_back({"roll_lateral_sd", "mm", 1e3, kStatisticFloor});
     observables.push_back({"impact_lateral_sd", "mm", 1e3, kStatisticFloor});
     observables.push_back({"impact_x_mean", "mm", 1e3, kStatisticFloor});
+    observables.push_back({"impact_spacing_sd", "mm", 1e3, kStatisticFloor});
   }
   return observables;
 }
@@ -110,6 +111,12 @@ std::vector<double> stripReplicateStatistics(const std::vector<StripSeedPosition
     // x_mean minus roll_along, but without the roll's scatter: the flight's shift along
     // travel (air drag, release timing) shows here above the noise that rolling adds to x_mean.
     statistics.push_back(mean(impact_along));
+    // The spacing of the impacts, likewise: release timing and belt speed without the roll.
+    std::sort(impact_along.begin(), impact_along.end());
+    std::vector<double> impact_gaps;
+    for (std::size_t i = 1; i < impact_along.size(); ++i)
+      impact_gaps.push_back(impact_along[i] - impact_along[i - 1]);
+    statistics.push_back(standardDeviation(impact_gaps));
   }
   return statistics;
 }

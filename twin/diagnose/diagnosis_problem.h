@@ -9,7 +9,8 @@
 //   x_mean                      mean final x along travel
 //   spacing_sd                  SD of the gaps between consecutive final x (sorted)
 //   with impact points also: roll_along (mean x - impact x), roll_lateral_sd (SD of
-//   y - impact y), impact_lateral_sd (SD of impact y) and impact_x_mean (mean impact x).
+//   y - impact y), impact_lateral_sd (SD of impact y), impact_x_mean (mean impact x) and
+//   impact_spacing_sd (SD of the gaps between consecutive impact x).
 // The simulated positions get the camera's position error (Gaussian, `position_error` per
 // coordinate) that the measured ones carry, so a perfect model matches in distribution.
 // Throwing tests: a condition is (variety, height, inclination, orientation); a replicate is
