@@ -63,15 +63,17 @@ int runCalibrate(const CalibrateOptions& options, CommandContext& context) {
           factor.name, reason));
   int evaluations = 0;
   const int total = static_cast<int>(design.runs.size()) * options.replicates;
-  const doe::Evaluator evaluate = [&](const std::vector<double>& natural, int replicate) {
+  const doe::Evaluator evaluate = [&](const std::vector<double>& natural, int repetition) {
     const std::vector<std::string> overrides = runOverrides(options, design, natural);
     const StripExperiment experiment = loadStripExperiment(options.layout.config, overrides);
     std::vector<std::pair<std::string, std::string>> point;
     for (size_t i = 0; i < design.factors.size(); ++i)
       point.emplace_back(design.factors[i].name, fmt::format("{:.17g}", natural[i]));
-    // The heap's seed comes from its design point and replicate, not from the run order.
+    // The heap's seed comes from its design point and repetition, not from the run order:
+    // the centre runs are heaps of their own (before, they were one heap over again and the
+    // pure error was zero).
     const TwinRunOptions twin{.threads = context.threads,
-                              .seed = sweep::runSeed(context.seed, point, replicate),
+                              .seed = sweep::runSeed(context.seed, point, repetition),
                               .progress = {}};
     const PilingRun heap =
         runPilingTest(experiment.layout.bound.settings, experiment.species(), twin);

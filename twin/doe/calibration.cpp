@@ -1,5 +1,6 @@
 #include "twin/doe/calibration.h"
 
+#include <map>
 #include <stdexcept>
 
 namespace seedtwin::doe {
@@ -19,12 +20,13 @@ CalibrationResult calibrate(const Design& design, const Evaluator& evaluate,
   table.factor_values.resize(evaluations, static_cast<Eigen::Index>(design.factors.size()));
   table.values.resize(evaluations);
   Eigen::Index row = 0;
+  std::map<std::vector<double>, int> evaluations_at_point; // exact values: same point
   for (const DesignRun& run : design.runs) {
     const std::vector<double> natural = design.natural(run);
     for (int replicate = 0; replicate < settings.replicates; ++replicate, ++row) {
       for (size_t j = 0; j < natural.size(); ++j)
         table.factor_values(row, static_cast<Eigen::Index>(j)) = natural[j];
-      table.values(row) = evaluate(natural, replicate);
+      table.values(row) = evaluate(natural, evaluations_at_point[natural]++);
       table.runs.push_back(static_cast<int>(row) + 1);
       table.lines.push_back(0);
     }

@@ -6,10 +6,13 @@
 // static and rolling friction coefficients (Tables 4-8); `seedtwin calibrate` plugs the
 // twin in here.
 //
-// The evaluator gets a run's natural factor values (in Design::factors order) and the
-// replicate number (0-based) and returns the response. It is called in run order, replicate
-// by replicate, from the calling thread; it must be deterministic in its arguments for the
-// calibration to be reproducible (derive a simulation's seed from them).
+// The evaluator gets a run's natural factor values (in Design::factors order) and its
+// repetition: how many evaluations at exactly these values came before (0-based; the
+// design's centre runs and each run's replicates repeat a point). It returns the response.
+// It is called in run order, replicate by replicate, from the calling thread; it must be
+// deterministic in its arguments for the calibration to be reproducible (derive a
+// simulation's seed from them: the repetition makes each centre run a heap of its own, so
+// the pure error measures the scatter between them).
 
 #include "twin/doe/analysis.h"
 #include "twin/doe/design.h"
@@ -20,7 +23,7 @@
 
 namespace seedtwin::doe {
 
-using Evaluator = std::function<double(const std::vector<double>& natural_factors, int replicate)>;
+using Evaluator = std::function<double(const std::vector<double>& natural_factors, int repetition)>;
 
 struct CalibrationSettings {
   int replicates = 1;                // evaluations per design run, each a row of the table

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <gtest/gtest.h>
 #include <iostream>
+#include <map>
 #include <random>
 
 namespace seedtwin::doe {
@@ -48,15 +49,12 @@ TEST(doeCalibration, RecoversAKnownQuadraticFromNoisyEvaluations) {
   std::mt19937_64 generator(testSeed());
   std::normal_distribution<double> scatter(0.0, 0.1); // deg
   int calls = 0;
-  std::vector<int> replicates_seen(3, 0);
-  const Evaluator evaluator = [&](const std::vector<double>& x, int replicate) {
+  const Evaluator evaluator = [&](const std::vector<double>& x, int) {
     ++calls;
-    ++replicates_seen[static_cast<size_t>(replicate)];
     return trueAngle(x) + scatter(generator);
   };
   const CalibrationResult result = calibrate(table4Design(), evaluator, settings(19.79));
-  EXPECT_EQ(calls, 39);
-  EXPECT_EQ(replicates_seen, (std::vector<int>{13, 13, 13}));
+  EXPECT_EQ(calls, 39); // 13 runs x 3 replicates (the repetitions: the test below)
   EXPECT_TRUE(result.analysis.robustness.excluded_rows.empty());
 
   // Each coefficient within four of its standard errors, sigma^2 (X'X)^-1 with the known
@@ -93,6 +91,35 @@ TEST(doeCalibration, AGrossErrorInOneEvaluationIsLeftOut) {
   EXPECT_EQ(result.analysis.used().runs.size(), 38U);
   const std::vector<double> centre{0.355, 0.255};
   EXPECT_NEAR(result.analysis.used().regression.surface.predict(centre), trueAngle(centre), 0.15);
+}
+
+// The centre runs and the replicates repeat a point: each evaluation there gets the next
+// repetition, so a simulation seeded from (point, repetition) gives each its own scatter.
+TEST(doeCalibration, RepeatedPointsGetSuccessiveRepetitions) {
+  std::vector<std::pair<std::vector<double>, int>> calls;
+  const Evaluator evaluator = [&](const std::vector<double>& x, int repetition) {
+    calls.emplace_back(x, repetition);
+    return trueAngle(x) + 0.01 * repetition;
+  };
+  const CalibrationResult result = calibrate(table4Design(), evaluator, settings(19.79));
+  ASSERT_EQ(calls.size(), 39U); // 13 runs x 3 replicates
+  std::vector<double> centre;
+  for (const DesignRun& run : table4Design().runs)
+    if (run.coded == std::vector<double>{0.0, 0.0})
+      centre = table4Design().natural(run);
+  int centre_calls = 0;
+  std::map<std::vector<double>, int> seen;
+  for (const auto& [x, repetition] : calls) {
+    EXPECT_EQ(repetition, seen[x]++) << "evaluations at one point count up from 0";
+    centre_calls += x == centre ? 1 : 0;
+  }
+  // 5 centre runs x 3 replicates; every other point is evaluated 3 times (0, 1, 2).
+  EXPECT_EQ(centre_calls, 15);
+  EXPECT_EQ(seen[centre], 15);
+  // The scatter between repetitions reaches the pure error.
+  const AnovaRow* pure_error = result.analysis.used().anova.find("Pure error");
+  ASSERT_NE(pure_error, nullptr);
+  EXPECT_GT(pure_error->ss, 0.0);
 }
 
 } // namespace
