@@ -33,12 +33,18 @@ Diagnosis namedDiagnosis() {
   return diagnosis;
 }
 
-TEST(DiagnosisReport, ConfirmationGivesErrorsInTheObservablesUnit) {
-  Diagnosis diagnosis = namedDiagnosis();
+// A confirmation at the DEM fidelity on the slowest and fastest condition.
+Confirmation demConfirmation(std::vector<bool> observables_used) {
   Confirmation confirmation;
   confirmation.fidelity = "dem";
   confirmation.conditions = {0, 1};
-  confirmation.observables_used = {true, false};
+  confirmation.observables_used = std::move(observables_used);
+  return confirmation;
+}
+
+TEST(DiagnosisReport, ConfirmationGivesErrorsInTheObservablesUnit) {
+  Diagnosis diagnosis = namedDiagnosis();
+  Confirmation confirmation = demConfirmation({true, false});
   confirmation.baseline_chi2 = 50.0;
   confirmation.extended_chi2 = 4.0;
   confirmation.baseline_error = {6e-3, std::nan("")};
@@ -60,10 +66,7 @@ TEST(DiagnosisReport, ConfirmationGivesErrorsInTheObservablesUnit) {
 
 TEST(DiagnosisReport, StoppedConfirmationSaysWhatStoppedIt) {
   Diagnosis diagnosis = namedDiagnosis();
-  Confirmation confirmation;
-  confirmation.fidelity = "dem";
-  confirmation.conditions = {0, 1};
-  confirmation.observables_used = {true, true};
+  Confirmation confirmation = demConfirmation({true, true});
   confirmation.baseline_error.assign(2, std::nan(""));
   confirmation.extended_error.assign(2, std::nan(""));
   confirmation.failure = "soil bed stopped at step 836";
