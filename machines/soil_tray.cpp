@@ -48,7 +48,7 @@ SoilTray::SoilTray(const soil::SoilBedSettings& soil, SoilPatch patch, Eigen::Ve
       surface_(std::move(surface)) {}
 
 double SoilTray::referenceHeight() const {
-  return patch_.surface_height - 2.0 * surface_.amplitude();
+  return patch_.surface_height - reliefCarveDepth(surface_.amplitude());
 }
 
 SoilWindow SoilTray::makeWindow(const Eigen::Vector2d& centre, int tiles,
@@ -71,7 +71,7 @@ SoilWindow SoilTray::makeWindow(const Eigen::Vector2d& centre, int tiles,
   domain.gravity = gravity_;
   window.bed = std::make_unique<soil::SoilBed>(soil_, domain, options);
 
-  const double carve_base = patch_.surface_height - 2.0 * surface_.amplitude();
+  const double carve_base = patch_.surface_height - reliefCarveDepth(surface_.amplitude());
   for (int tile_x = 0; tile_x < tiles; ++tile_x) {
     for (int tile_y = 0; tile_y < tiles; ++tile_y) {
       const Eigen::Vector3d shift(tile_x * patch_.length, tile_y * patch_.width, 0.0);

@@ -30,6 +30,14 @@ namespace seedtwin::machines {
 Eigen::Vector3d trayGravity(const SoilTraySettings& tray, const EffectsSettings& effects,
                             double gravity = 9.81);
 
+// How far below the patch's surface the relief is carved from (m): 2 RMS amplitudes, so
+// only the Gaussian relief's highest peaks (above 2 A, about 2 % of the surface) find no
+// soil to show them and are clipped flat at the patch's surface. A rough bed must be poured this
+// much deeper to keep tray.depth of soil under the mean surface (twin/strip_twin.cpp).
+inline double reliefCarveDepth(double amplitude) {
+  return 2.0 * amplitude;
+}
+
 class RandomSurface {
 public:
   RandomSurface() = default; // flat

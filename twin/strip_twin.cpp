@@ -174,12 +174,12 @@ private:
     world_.addStaticPlane({0, 0, 1}, -layout_.tray.depth, materials_.surface);
     const machines::SoilRoughnessEffect& roughness = layout_.effects.soil_roughness;
     const bool rough = roughness.enabled && roughness.amplitude > 0.0;
-    // The relief is carved from 2 amplitudes below the patch's surface (machines/soil_tray.h),
-    // so a rough bed is poured that much deeper: its mean surface stays tray.depth above the
-    // floor and its deepest valleys (about 3 amplitudes down) keep soil under them. Carved
-    // from the plain patch, a 1.5 mm relief left half a grain above the floor there and the
-    // seed pressed grains into it (overlap health error).
-    const double relief_allowance = rough ? 2.0 * roughness.amplitude : 0.0;
+    // The relief is carved from below the patch's surface (machines::reliefCarveDepth), so a
+    // rough bed is poured that much deeper: its mean surface stays tray.depth above the floor
+    // and its deepest valleys (about 3 amplitudes down) keep soil under them. Carved from the
+    // plain patch, a 1.5 mm relief left half a grain above the floor there and the seed
+    // pressed grains into it (overlap health error).
+    const double relief_allowance = rough ? machines::reliefCarveDepth(roughness.amplitude) : 0.0;
     const machines::SoilPatch patch = patch_provider(
         layout_.soil, layout_.tray.depth + relief_allowance, layout_.tray.patch_size);
     machines::RandomSurface relief;

@@ -109,8 +109,9 @@ if(SEEDTWIN_BUILD_SLOW_TESTS)
             --cache ${PROJECT_BINARY_DIR}/test-soil-cache --out ${PROJECT_BINARY_DIR}/test-soil-patch-out)
   set_tests_properties(twin_soil_patch_setup PROPERTIES FIXTURES_SETUP twin_soil_patch LABELS slow TIMEOUT 900)
 
-  # `seedtwin validate --quick` end to end (the twin on rigid soil, about 20 s): label slow.
-  add_executable(twin_validate_tests validation/validate_command_test.cpp)
+  # `seedtwin validate --quick` end to end (the twin on rigid soil, about 20 s) and one small
+  # heap of `seedtwin run configs/piling_test.yaml` (about 35 CPU s): label slow.
+  add_executable(twin_validate_tests validation/validate_command_test.cpp piling_command_test.cpp)
   target_link_libraries(twin_validate_tests PRIVATE GTest::gtest_main GTest::gmock yaml-cpp seedtwin_warnings)
   target_compile_definitions(twin_validate_tests PRIVATE
     SEEDTWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
