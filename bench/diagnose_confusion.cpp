@@ -4,7 +4,11 @@
 // it named instead, and the time per diagnosis.
 //
 //   bench/diagnose_confusion [--trials N] [--threads T] [--replicates R] [--effect NAME]
-//                            [--impacts] [--speeds 0.5,1.0,1.5]
+//                            [--impacts] [--speeds 0.5,1.0,1.5] [--only-trial K]
+//
+// A trial that names nothing prints its two leading candidates and the measurement that
+// would separate them (diagnose::separatingMeasurement). --only-trial reruns one trial of a
+// study with the same hidden value and seeds.
 
 #include "twin/diagnose/diagnosis_problem.h"
 #include "twin/diagnose/effect_catalog.h"
@@ -38,6 +42,8 @@ int main(int argc, char** argv) {
   app.add_option("--dump", dump, "Write each trial's synthetic CSV into this folder");
   std::vector<std::string> extra;
   app.add_option("--set", extra, "Extra layout overrides for data and simulation");
+  int only_trial = -1;
+  app.add_option("--only-trial", only_trial, "Run only this trial (0-based) of each effect");
   CLI11_PARSE(app, argc, argv);
 
   std::vector<Candidate> candidates = stripCandidates();
@@ -60,7 +66,11 @@ int main(int argc, char** argv) {
     int correct = 0;
     std::string named_list;
     double seconds = 0.0;
+    int run_trials = 0;
     for (int trial = 0; trial < count; ++trial) {
+      if (only_trial >= 0 && trial != only_trial)
+        continue;
+      ++run_trials;
       SyntheticStripSettings synthetic;
       synthetic.belt_speeds = speeds;
       synthetic.replicates = replicates;
@@ -106,13 +116,24 @@ int main(int argc, char** argv) {
                                diagnosis.candidates.size() > 1 ? diagnosis.candidates[1].score
                                                                : 0.0)
                 << std::flush;
+      if (!diagnosis.named && diagnosis.candidates.size() > 1) {
+        const std::string& leader = diagnosis.candidates[0].candidate.effect;
+        const std::string& runner_up = diagnosis.candidates[1].candidate.effect;
+        std::cout << fmt::format("    leading: {} ({:.1f}), {} ({:.1f}); would separate them: {}\n",
+                                 leader, diagnosis.candidates[0].score, runner_up,
+                                 diagnosis.candidates[1].score,
+                                 separatingMeasurement(leader, runner_up))
+                  << std::flush;
+      }
     }
+    if (run_trials == 0)
+      continue;
     if (effect != "(none)") {
       ++studied_effects;
-      identified_effects += correct * 5 >= count * 4 ? 1 : 0;
+      identified_effects += correct * 5 >= run_trials * 4 ? 1 : 0;
     }
     std::cout << fmt::format("{:<26} {}/{} identified, {:.0f} s per diagnosis: {}\n", effect,
-                             correct, count, seconds / count, named_list)
+                             correct, run_trials, seconds / run_trials, named_list)
               << std::flush;
   }
   std::cout << fmt::format("{} of {} effects identified in at least 80 % of their trials\n",
