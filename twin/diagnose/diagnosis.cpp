@@ -656,8 +656,22 @@ Confirmation confirmCause(const Diagnosis& diagnosis, const CandidateResult& cau
   };
   confirmation.baseline = remapped(values[0].comparisons);
   confirmation.extended = remapped(values[1].comparisons);
-  confirmation.baseline_chi2 = values[0].chi2;
-  confirmation.extended_chi2 = values[1].chi2;
+  // Both models on one scale per comparison (the rows of the two lists pair up: the same
+  // loops over conditions and observables made them).
+  for (std::size_t row = 0; row < confirmation.baseline.size(); ++row) {
+    const Comparison& baseline = confirmation.baseline[row];
+    const Comparison& extended = confirmation.extended.at(row);
+    const double common_variance = 0.5 * (baseline.standard_error * baseline.standard_error +
+                                          extended.standard_error * extended.standard_error);
+    const auto scaled = [&](const Comparison& comparison) {
+      const double difference = comparison.measured_mean - comparison.simulated_mean;
+      return difference * difference / common_variance;
+    };
+    if (!std::isfinite(baseline.z) || !std::isfinite(extended.z) || !(common_variance > 0.0))
+      continue;
+    confirmation.baseline_chi2 += scaled(baseline);
+    confirmation.extended_chi2 += scaled(extended);
+  }
   confirmation.baseline_error = rmsErrors(confirmation.baseline);
   confirmation.extended_error = rmsErrors(confirmation.extended);
   confirmation.confirmed = confirmation.extended_chi2 < confirmation.baseline_chi2;

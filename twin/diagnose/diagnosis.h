@@ -143,16 +143,21 @@ struct CandidateResult {
 // The named cause checked at a second fidelity (issue "Diagnose", cost: screen fast, "the full
 // twin to confirm the winner"): the baseline and the fitted value are simulated with that
 // fidelity's simulator at a subset of the conditions and compared with the measured data as
-// in the screening (two passes, floored variances). The cause is confirmed when the extended
-// model's chi^2 is below the baseline's at that fidelity; the errors are the RMS over the
-// conditions of measured minus simulated mean, per observable.
+// in the screening (two passes, floored variances). Both models' chi^2 are then taken on one
+// scale: each comparison's squared difference over the mean of the two models' squared
+// standard errors. With each model on its own standard error, an effect that only adds
+// scatter (a rough soil) lowers chi^2 while its mean moves away from the data: on the paper's
+// throwing data such a run read "confirmed" with both errors larger (docs/diagnosis.md). The
+// cause is confirmed when the extended model's chi^2 is below the baseline's at that
+// fidelity; the errors are the RMS over the conditions of measured minus simulated mean, per
+// observable.
 struct Confirmation {
   std::string fidelity;                // of the confirming simulations ("dem")
   std::vector<std::size_t> conditions; // indices into Diagnosis::conditions
   std::vector<bool> observables_used;  // per observable; the rest are not compared
   std::vector<Comparison> baseline;    // condition indices refer to Diagnosis::conditions
   std::vector<Comparison> extended;
-  double baseline_chi2 = 0.0;
+  double baseline_chi2 = 0.0; // on the common scale (above)
   double extended_chi2 = 0.0;
   std::vector<double> baseline_error; // per observable, SI; NaN where not used
   std::vector<double> extended_error;

@@ -147,18 +147,23 @@ TEST(SpreadConditions, TakesTheEndsAndSpacesTheRest) {
   EXPECT_EQ(spreadConditions(4, 1), (std::vector<std::size_t>{0}));
 }
 
+// The shift named on FakeBench's data, and the two end conditions a confirmation runs.
+class ConfirmCause : public ::testing::Test {
+protected:
+  void SetUp() override { ASSERT_TRUE(diagnosis.named.has_value()) << diagnosis.verdict; }
+  const CandidateResult& named() const { return diagnosis.candidates[*diagnosis.named]; }
+  const FakeBench bench;
+  const Diagnosis diagnosis = diagnoseHiddenShift(bench);
+  const std::vector<std::size_t> ends = spreadConditions(diagnosis.conditions.size(), 2);
+};
+
 // The confirming fidelity is a second simulator: where it carries the named effect the same
 // way, the extended model wins there too; where the effect does nothing at that fidelity (an
 // artefact of the screening), the extended model is no better and the cause is not confirmed.
-TEST(ConfirmCause, ConfirmsAnEffectTheSecondFidelityShares) {
-  const FakeBench bench;
-  const Diagnosis diagnosis = diagnoseHiddenShift(bench);
-  ASSERT_TRUE(diagnosis.named.has_value()) << diagnosis.verdict;
-  const CandidateResult& named = diagnosis.candidates[*diagnosis.named];
-  const std::vector<std::size_t> ends = spreadConditions(diagnosis.conditions.size(), 2);
+TEST_F(ConfirmCause, ConfirmsAnEffectTheSecondFidelityShares) {
 
-  const Confirmation shared = confirmCause(diagnosis, named, ends, {true, false}, bench.simulator(),
-                                           "second", fakeSettings());
+  const Confirmation shared = confirmCause(diagnosis, named(), ends, {true, false},
+                                           bench.simulator(), "second", fakeSettings());
   EXPECT_TRUE(shared.confirmed);
   EXPECT_LT(shared.extended_chi2, shared.baseline_chi2);
   // At 1.5 m/s the baseline misses the level by 0.3 x 1.5 = 0.45; the extended model by noise.
@@ -171,13 +176,45 @@ TEST(ConfirmCause, ConfirmsAnEffectTheSecondFidelityShares) {
     EXPECT_TRUE(row.condition == ends.front() || row.condition == ends.back());
 
   const ReplicateSimulator without_the_effect =
-      [&bench](std::size_t c, const std::vector<std::string>&, std::uint64_t seed) {
+      [this](std::size_t c, const std::vector<std::string>&, std::uint64_t seed) {
         return bench.replicate(bench.speeds[c], 0.0, 0.0, seed);
       };
-  const Confirmation artefact = confirmCause(diagnosis, named, ends, {true, true},
+  const Confirmation artefact = confirmCause(diagnosis, named(), ends, {true, true},
                                              without_the_effect, "second", fakeSettings());
   EXPECT_FALSE(artefact.confirmed);
   EXPECT_EQ(artefact.extended_chi2, artefact.baseline_chi2);
+}
+
+// A second fidelity where the named effect only scatters the seeds, its mean moving away
+// from the data: on each model's own standard error the extended model's chi^2 would fall
+// (its z shrinks with its scatter); on the common scale it is not confirmed.
+TEST_F(ConfirmCause, AnEffectThatOnlyAddsScatterIsNotConfirmed) {
+  const ReplicateSimulator scatter_only =
+      [this](std::size_t c, const std::vector<std::string>& overrides, std::uint64_t seed) {
+        std::vector<double> values = bench.replicate(bench.speeds[c], 0.0, 0.0, seed);
+        if (!overrides.empty()) {
+          // 20 times the replicate noise, and the level 0.1 x speed further from the data.
+          std::mt19937_64 random(seed + 1);
+          std::normal_distribution<double> scatter(0.0, 2.0);
+          values[0] += -0.1 * bench.speeds[c] + scatter(random);
+        }
+        return values;
+      };
+  const Confirmation confirmation =
+      confirmCause(diagnosis, named(), ends, {true, false}, scatter_only, "second", fakeSettings());
+  EXPECT_GT(confirmation.extended_error[0], confirmation.baseline_error[0]);
+  EXPECT_GT(confirmation.extended_chi2, confirmation.baseline_chi2);
+  EXPECT_FALSE(confirmation.confirmed);
+  // What the own-scale chi^2 would have said: the extended model's z is the smaller.
+  double own_scale_baseline = 0.0;
+  double own_scale_extended = 0.0;
+  for (std::size_t row = 0; row < confirmation.baseline.size(); ++row) {
+    if (std::isfinite(confirmation.baseline[row].z))
+      own_scale_baseline += confirmation.baseline[row].z * confirmation.baseline[row].z;
+    if (std::isfinite(confirmation.extended[row].z))
+      own_scale_extended += confirmation.extended[row].z * confirmation.extended[row].z;
+  }
+  EXPECT_LT(own_scale_extended, own_scale_baseline);
 }
 
 TEST(Diagnose, SameSeedSameResultAtAnyThreadCount) {
