@@ -1,7 +1,8 @@
 # The strip-width bench for diagnosis studies: the paper's machine (bench/paper_bench.yaml)
 # with a 3 m tray, so one pass carries 30 seeds even at 1.5 m/s (two rows, 24 cells at 20
 # r/min: one seed per row every 125 ms), at the rigid-soil screening fidelity
-# (docs/fidelity.md). The hidden-effect tests and the confusion benchmark generate their
+# (docs/fidelity.md), with the rigid soil's rolling friction set so that strip seeds roll as
+# far as on the DEM bed. The hidden-effect tests and the confusion benchmark generate their
 # "measured" data on it.
 version: 1
 include: bench/paper_bench.yaml
@@ -17,6 +18,13 @@ tray:
   length_mm: 3000
   width_mm: 300
   soil_model: rigid
+  rigid:
+    # 0.17 instead of the default 0.3, fitted to the paper's bounce (docs/fidelity.md): it gives
+    # the DEM twin's mean strip roll (19.8 mm against 19.5 mm, SN42 at 0.5 m/s, docs/fidelity.md).
+    # At 0.3 strip seeds slide to rest about 8 mm after impact whatever their rolling
+    # resistance, shape or spin, and those three effects leave no trace in strip data
+    # (docs/diagnosis.md, confusion study).
+    rolling_friction: 0.17
 
 seeds:
   variety: SN42

@@ -66,7 +66,7 @@ if(SEEDTWIN_BUILD_SLOW_TESTS)
     gtest_discover_tests(twin_mpi_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 300)
   endif()
 
-  # The diagnosis on the twin: effects hidden in twin-made data must be found (about a minute
+  # The diagnosis on the twin: effects hidden in twin-made data must be found (a few minutes
   # per diagnosis on 2 cores at the screening fidelity), label `slow`.
   add_executable(twin_diagnose_tests diagnose/strip_diagnosis_test.cpp)
   target_link_libraries(twin_diagnose_tests PRIVATE seedtwin::twin GTest::gtest_main seedtwin_warnings)

@@ -3,9 +3,9 @@
 // (seeded) from its physical range, plus the camera's 0.5 mm position error, diagnosed
 // against the baseline model over the whole catalog: the hidden effect is named, its value
 // lies inside the reported 95 % interval, and the held-out error shrinks. Data from the
-// baseline itself names no effect. Screening fidelity (rigid soil, configs/diagnosis_strip.yaml)
-// and a reduced design (3 belt speeds x 3 replicates x 20 seeds) keep each diagnosis near a
-// minute; the confusion study over all ten effects is bench/diagnose_confusion. The hidden
+// baseline itself names no effect. Screening fidelity (the rolling rigid soil of
+// configs/diagnosis_strip.yaml) and a reduced design (3 belt speeds x 3 replicates x 20
+// seeds) keep each diagnosis to a few minutes on 2 cores; the confusion study over all ten effects is bench/diagnose_confusion. The hidden
 // tray cross slope runs outside CI (strip_diagnosis_long_test.cpp, label long) to keep CI
 // under 20 minutes.
 
