@@ -323,8 +323,9 @@ std::string separatingMeasurement(const std::string& effect_a, const std::string
            "and matters most for small drops, rolling resistance scales with the normal force "
            "at every speed, the shape changes how a seed tumbles on the plane";
   if (either("air_drag"))
-    return "impact positions at the fastest belt speed: drag grows with the square of the "
-           "relative air speed and shifts the impact point back along travel";
+    return "impact positions at the fastest belt speed, more replicates there when the data "
+           "already hold them: drag grows with the square of the relative air speed and shifts "
+           "the impact point back along travel, what happens on the soil does not";
   if (either("tray_cross_slope"))
     return "the tray's level, or throwing tests on a level plane: a cross slope shifts every "
            "seed the same way";
