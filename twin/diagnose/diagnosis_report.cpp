@@ -125,7 +125,9 @@ std::string confirmationMarkdown(const Diagnosis& diagnosis, const Confirmation&
                             labels, confirmation.failure);
   md += fmt::format(
       "{} at its fitted value against the baseline, both simulated again at the {} fidelity "
-      "({} runs) at {}: chi^2 {:.1f} (extended) against {:.1f} (baseline). **{}**\n\n"
+      "({} runs) at {}: chi^2 {:.1f} (extended) against {:.1f} (baseline), both on one scale "
+      "(each squared difference over the mean of the two models' squared standard errors, so "
+      "an effect cannot win by scatter alone). **{}**\n\n"
       "| observable | baseline error | extended error | gain fraction |\n|---|---|---|---|\n",
       reportedCandidate(diagnosis)->candidate.effect, confirmation.fidelity,
       confirmation.simulations, labels, confirmation.extended_chi2, confirmation.baseline_chi2,
