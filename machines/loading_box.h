@@ -27,6 +27,7 @@ struct LoadingBoxSettings {
   double lift_height = 0.15;     // m, the plate stops this far up, clear of the heap
   int seed_count = 250;          // seeds poured in
   int replicates = 3;            // paper 2.3
+  bool operator==(const LoadingBoxSettings&) const = default;
 };
 
 // The box in a rigid world: three static walls and the plate.

@@ -31,6 +31,7 @@ struct ContactPairCoefficients {
   double restitution = 0.5;       // 1
   double sliding_friction = 0.5;  // 1
   double rolling_friction = 0.02; // mu_r, 1
+  bool operator==(const ContactPairCoefficients&) const = default;
 };
 
 // Per-body coefficients as Bullet stores them.

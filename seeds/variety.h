@@ -29,6 +29,7 @@ struct Variety {
   double density = 0.0;           // particle (true) density, kg/m^3
   double hundred_seed_mass = 0.0; // mass of 100 seeds, kg
   double sphericity = 0.0;        // the paper's measured sphericity, 1 (0.9478 for SN42)
+  bool operator==(const Variety&) const = default;
 };
 
 // A normal distribution of seed volumes, m^3.

@@ -31,37 +31,51 @@ std::uint64_t replicateSeed(std::uint64_t seed, int replicate) {
 
 } // namespace
 
-PileRecord runPile(const Layout& layout, const SeedSpecies& species, std::uint64_t seed,
-                   int replicate) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  const machines::LoadingBoxSettings& box_settings = layout.piling;
-  std::mt19937_64 random(seed);
-  machines::RigidWorld world(machines::RigidWorldSettings{.gravity = {0.0, 0.0, -9.81}});
-  const machines::ContactPairCoefficients seed_seed = contactCoefficients(species.seed_seed);
+PilingInputs pilingInputs(const Layout& layout, const SeedSpecies& species) {
+  PilingInputs inputs;
+  inputs.box = layout.piling;
+  inputs.variety = species.variety;
+  inputs.shape = seedShapeModel(layout);
+  inputs.min_volume_fraction = layout.seeds.min_volume_fraction;
+  inputs.seed_seed = contactCoefficients(species.seed_seed);
   // The heap rests on the twin's rigid soil (twin/rigid_soil.h), the surface of its rigid
   // fidelity: Table 9's sliding friction with the restitution and rolling friction fitted to
   // the paper's bounce, and the seed-soil adhesion as a pull-off force. Table 9's own rolling
   // friction (0.011) belongs to the EEPA contact with 1 mm grains, where the crater and the
   // adhesion hold a seed; on a plane it lets the seeds that leave the box roll away, and no
   // heap forms (docs/validation.md).
-  const machines::ContactPairCoefficients seed_soil = rigidSoilCoefficients(
-      layout.tray.rigid, species.seed_soil.sliding_friction,
-      layout.effects.rolling_resistance.enabled ? layout.effects.rolling_resistance.multiplier
-                                                : 1.0);
-  const seeds::SeedModel model = seeds::meanSeedModel(species.variety, seedShapeModel(layout));
+  inputs.seed_soil = rigidSoilCoefficients(layout.tray.rigid, species.seed_soil.sliding_friction,
+                                           layout.effects.rolling_resistance.enabled
+                                               ? layout.effects.rolling_resistance.multiplier
+                                               : 1.0);
+  inputs.seed_soil_surface_energy = species.seed_soil.surface_energy;
+  inputs.soil_particle_diameter = layout.soil.particle_diameter;
+  inputs.time_step = layout.run.flight_step;
+  inputs.time_limit = layout.run.time_limit;
+  inputs.rest_speed = layout.run.rest_speed;
+  inputs.rest_duration = layout.run.rest_duration;
+  return inputs;
+}
+
+PileRecord runPile(const PilingInputs& inputs, std::uint64_t seed, int replicate) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const machines::LoadingBoxSettings& box_settings = inputs.box;
+  std::mt19937_64 random(seed);
+  machines::RigidWorld world(machines::RigidWorldSettings{.gravity = {0.0, 0.0, -9.81}});
+  const seeds::SeedModel model = seeds::meanSeedModel(inputs.variety, inputs.shape);
   const double mean_radius = std::cbrt(model.mass.volume * 3.0 / (4.0 * std::numbers::pi));
   const machines::SurfacePairMapping soil =
-      machines::mapSeedAndSurface(seed_seed, seed_soil, mean_radius);
+      machines::mapSeedAndSurface(inputs.seed_seed, inputs.seed_soil, mean_radius);
   const machines::SurfacePairMapping walls =
-      machines::mapSeedAndSurface(seed_seed, kSeedWall, mean_radius);
+      machines::mapSeedAndSurface(inputs.seed_seed, kSeedWall, mean_radius);
   world.addStaticPlane({0.0, 0.0, 1.0}, 0.0, soil.surface);
-  const double pull_off_force = rigidSoilPullOff(species.seed_soil.surface_energy, mean_radius,
-                                                 layout.soil.particle_diameter);
+  const double pull_off_force =
+      rigidSoilPullOff(inputs.seed_soil_surface_energy, mean_radius, inputs.soil_particle_diameter);
   machines::LoadingBox box(box_settings, world, walls.surface);
 
   const auto lot =
-      seeds::sampleSeedLot(seeds::volumeDistribution(species.variety),
-                           layout.seeds.min_volume_fraction, box_settings.seed_count, random);
+      seeds::sampleSeedLot(seeds::volumeDistribution(inputs.variety), inputs.min_volume_fraction,
+                           box_settings.seed_count, random);
   const double largest_scale =
       std::max_element(lot.begin(), lot.end(), [](const auto& a, const auto& b) {
         return a.scale < b.scale;
@@ -72,7 +86,7 @@ PileRecord runPile(const Layout& layout, const SeedSpecies& species, std::uint64
   std::vector<SeedBody> bodies;
   std::vector<machines::BodyHandle> handles;
   for (size_t i = 0; i < lot.size(); ++i) {
-    bodies.push_back(makeSeedBody(model, lot[i].scale, species.variety.density));
+    bodies.push_back(makeSeedBody(model, lot[i].scale, inputs.variety.density));
     const machines::RigidBodyState initial{positions[i], seeds::uniformRotation(random),
                                            Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
     handles.push_back(world.addSeed(bulletSeed(bodies.back(), soil.seed, initial)));
@@ -80,12 +94,12 @@ PileRecord runPile(const Layout& layout, const SeedSpecies& species, std::uint64
 
   PileRecord record;
   record.replicate = replicate;
-  const double dt = layout.run.flight_step;
+  const double dt = inputs.time_step;
   const double lifted =
       box_settings.settle_time + box_settings.lift_height / box_settings.lift_speed;
   double time = 0.0;
   double slow_since = -1.0;
-  while (time < layout.run.time_limit) {
+  while (time < inputs.time_limit) {
     box.step(time + dt);
     if (pull_off_force > 0.0)
       for (size_t i = 0; i < handles.size(); ++i)
@@ -102,11 +116,11 @@ PileRecord runPile(const Layout& layout, const SeedSpecies& species, std::uint64
       fastest = std::max({fastest, state.velocity.norm(),
                           state.angular_velocity.norm() * bodies[i].equivalent_radius});
     }
-    if (fastest >= layout.run.rest_speed) {
+    if (fastest >= inputs.rest_speed) {
       slow_since = -1.0;
     } else if (slow_since < 0.0) {
       slow_since = time;
-    } else if (time - slow_since >= layout.run.rest_duration) {
+    } else if (time - slow_since >= inputs.rest_duration) {
       record.settled = true;
       break;
     }
@@ -139,23 +153,24 @@ PileRecord runPile(const Layout& layout, const SeedSpecies& species, std::uint64
 
 PilingRun runPilingTest(const Layout& layout, const SeedSpecies& species,
                         const TwinRunOptions& options) {
+  const PilingInputs inputs = pilingInputs(layout, species);
   PilingRun run;
   run.piles.resize(static_cast<size_t>(layout.piling.replicates));
   // Heaps are independent: one per thread.
 #pragma omp parallel for schedule(dynamic, 1) num_threads(std::max(1, options.threads))
   for (int replicate = 0; replicate < layout.piling.replicates; ++replicate)
     run.piles[static_cast<size_t>(replicate)] =
-        runPile(layout, species, replicateSeed(options.seed, replicate), replicate);
+        runPile(inputs, replicateSeed(options.seed, replicate), replicate);
   return run;
 }
 
-std::string pilingIgnoredKeyReason(const std::string& key) {
+std::string pilingKeyHint(const std::string& key) {
   if (key == "seed_soil.rolling_friction")
     return "the heap rests on the rigid soil, whose rolling friction is "
            "tray.rigid.rolling_friction";
   if (key == "seed_soil.restitution")
     return "the heap rests on the rigid soil, whose restitution is tray.rigid.restitution";
-  if (key.starts_with("soil.") && key != "soil.particle_diameter_mm")
+  if (key.starts_with("soil."))
     return "the heap rests on the rigid soil, not on the DEM bed";
   return "";
 }

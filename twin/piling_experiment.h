@@ -16,6 +16,9 @@
 // Units SI.
 
 #include "machines/loading_box.h"
+#include "machines/rigid_world.h"
+#include "seeds/seed_lot_settings.h"
+#include "seeds/variety.h"
 #include "twin/analysis/angle_of_repose.h"
 #include "twin/strip_twin.h"
 
@@ -43,19 +46,38 @@ struct PilingRun {
   std::vector<PileRecord> piles;
 };
 
+// Everything one heap reads from the layout and the species; runPile reads nothing else, so
+// comparing two of them tells whether a layout key reaches the heap (`seedtwin calibrate`
+// refuses a factor whose low and high value give the same inputs: its response is flat).
+struct PilingInputs {
+  machines::LoadingBoxSettings box;
+  seeds::Variety variety;
+  seeds::SeedShapeModel shape = seeds::SeedShapeModel::Clump13;
+  double min_volume_fraction = 0.0;            // of the mean seed volume, 1
+  machines::ContactPairCoefficients seed_seed; // Bullet's, from Table 1 (twin/strip_twin.h)
+  machines::ContactPairCoefficients seed_soil; // the rigid soil under the heap
+  double seed_soil_surface_energy = 0.0;       // J/m^2, for the pull-off force
+  double soil_particle_diameter = 0.0;         // m, for the pull-off force
+  double time_step = 0.0;                      // s (run.flight_step_s)
+  double time_limit = 0.0;                     // s
+  double rest_speed = 0.0;                     // m/s
+  double rest_duration = 0.0;                  // s
+  bool operator==(const PilingInputs&) const = default;
+};
+
+PilingInputs pilingInputs(const Layout& layout, const SeedSpecies& species);
+
 // One heap; the seeds' sizes, orientations and pour jitter drawn from `seed`.
-PileRecord runPile(const Layout& layout, const SeedSpecies& species, std::uint64_t seed,
-                   int replicate);
+PileRecord runPile(const PilingInputs& inputs, std::uint64_t seed, int replicate);
 
 // layout.piling.replicates heaps, replicate r seeded from (options.seed, r).
 PilingRun runPilingTest(const Layout& layout, const SeedSpecies& species,
                         const TwinRunOptions& options);
 
-// Why the piling test does not read a layout key (empty when it may): the heap rests on the
-// rigid soil, so seed_soil's restitution and rolling friction and the DEM soil's keys (but
-// the grain size of the pull-off) do not enter it. `seedtwin calibrate` refuses such a factor,
-// whose response surface would be flat.
-std::string pilingIgnoredKeyReason(const std::string& key);
+// For a key the heap does not read (PilingInputs), the key it reads instead, if there is one
+// (the heap rests on the rigid soil: seed_soil.rolling_friction -> tray.rigid.rolling_friction);
+// empty otherwise. Only a hint for the message of a refused factor.
+std::string pilingKeyHint(const std::string& key);
 
 std::string pilesCsvHeader();
 std::string pilesCsvRows(const std::string& variety, const PilingRun& run);

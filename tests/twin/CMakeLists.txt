@@ -3,6 +3,7 @@ add_executable(twin_tests
   rigid_soil_test.cpp
   strip_twin_soil_effects_test.cpp
   throwing_experiment_test.cpp
+  piling_inputs_test.cpp
   analysis/angle_of_repose_test.cpp
   sweep/grid_file_test.cpp
   sweep/grid_test.cpp

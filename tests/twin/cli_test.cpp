@@ -107,6 +107,15 @@ TEST(Cli, CalibrateChecksEveryDesignRunBeforeBuildingAHeap) {
       "seed_soil.sliding_friction=0.01:0.7 --factor seed_soil.rolling_friction=0.01:0.5"));
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_THAT(result.err, HasSubstr("tray.rigid.rolling_friction"));
+  // Any key the heap does not read is refused, not only those with a known replacement: the
+  // strip bench's belt speed.
+  result = runCommand(
+      seedtwinCommand("-q calibrate configs/piling_test.yaml --target 19.79 --factor "
+                      "seed_soil.sliding_friction=0.01:0.7 --factor belt.speed_mps=0.5:1.5"));
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_THAT(result.err,
+              HasSubstr("--factor belt.speed_mps: the piling test does not read this key: the "
+                        "heap's inputs are the same at 0.5 and 1.5"));
 }
 
 TEST(Cli, BadArgumentsExitTwo) {

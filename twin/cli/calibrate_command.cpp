@@ -15,8 +15,10 @@
 #include "twin/strip_experiment.h"
 #include "twin/sweep/grid.h"
 
+#include <algorithm>
 #include <fmt/format.h>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <numbers>
 
@@ -55,12 +57,39 @@ int runCalibrate(const CalibrateOptions& options, CommandContext& context) {
       throw std::invalid_argument("calibrate needs a piling_test layout (experiment.kind: "
                                   "piling_test), e.g. configs/piling_test.yaml");
   }
+  // A factor must reach the heap: its lowest and highest value in the design, the others at
+  // their centre, must give different piling inputs (twin/piling_experiment.h), or the
+  // response would be flat.
+  std::vector<double> lowest(design.factors.size(), std::numeric_limits<double>::infinity());
+  std::vector<double> highest(design.factors.size(), -std::numeric_limits<double>::infinity());
+  for (const doe::DesignRun& run : design.runs) {
+    const std::vector<double> natural = design.natural(run);
+    for (std::size_t i = 0; i < natural.size(); ++i) {
+      lowest[i] = std::min(lowest[i], natural[i]);
+      highest[i] = std::max(highest[i], natural[i]);
+    }
+  }
+  std::vector<double> centre;
   for (const doe::Factor& factor : design.factors)
-    if (const std::string reason = pilingIgnoredKeyReason(factor.name); !reason.empty())
+    centre.push_back(0.5 * (factor.low + factor.high));
+  const auto inputsAt = [&](std::size_t i, double value) {
+    std::vector<double> natural = centre;
+    natural[i] = value;
+    const StripExperiment experiment =
+        loadStripExperiment(options.layout.config, runOverrides(options, design, natural));
+    return pilingInputs(experiment.layout.bound.settings, experiment.species());
+  };
+  for (std::size_t i = 0; i < design.factors.size(); ++i) {
+    const doe::Factor& factor = design.factors[i];
+    if (inputsAt(i, lowest[i]) == inputsAt(i, highest[i])) {
+      const std::string hint = pilingKeyHint(factor.name);
       throw std::invalid_argument(fmt::format(
-          "--factor {}: the piling test does not read this key ({}), so the angle would not "
-          "respond to it; calibrate a key the heap depends on",
-          factor.name, reason));
+          "--factor {}: the piling test does not read this key{}: the heap's inputs are the "
+          "same at {:g} and {:g}, so the angle would not respond to it; calibrate a key the "
+          "heap depends on (seed_soil.sliding_friction, tray.rigid.*, piling.*, seeds.*)",
+          factor.name, hint.empty() ? "" : " (" + hint + ")", lowest[i], highest[i]));
+    }
+  }
   int evaluations = 0;
   const int total = static_cast<int>(design.runs.size()) * options.replicates;
   const doe::Evaluator evaluate = [&](const std::vector<double>& natural, int repetition) {
