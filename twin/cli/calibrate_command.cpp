@@ -49,34 +49,33 @@ int runCalibrate(const CalibrateOptions& options, CommandContext& context) {
                                                    {.kind = doe::CcdKind::rotatable,
                                                     .centre_points = options.centre_points,
                                                     .limits = doe::FactorLimits::axial_points});
-  // Every run's layout is checked before the first heap: a bad key or value stops here.
-  for (const doe::DesignRun& run : design.runs) {
-    const StripExperiment experiment = loadStripExperiment(
-        options.layout.config, runOverrides(options, design, design.natural(run)));
-    if (experiment.layout.bound.settings.experiment.kind != ExperimentKind::PilingTest)
-      throw std::invalid_argument("calibrate needs a piling_test layout (experiment.kind: "
-                                  "piling_test), e.g. configs/piling_test.yaml");
-  }
-  // A factor must reach the heap: its lowest and highest value in the design, the others at
-  // their centre, must give different piling inputs (twin/piling_experiment.h), or the
-  // response would be flat.
+  const auto experimentAt = [&](const std::vector<double>& natural) {
+    return loadStripExperiment(options.layout.config, runOverrides(options, design, natural));
+  };
+  // Every run's layout is checked before the first heap: a bad key or value stops here. The
+  // same pass finds each factor's lowest and highest value in the design.
   std::vector<double> lowest(design.factors.size(), std::numeric_limits<double>::infinity());
   std::vector<double> highest(design.factors.size(), -std::numeric_limits<double>::infinity());
   for (const doe::DesignRun& run : design.runs) {
     const std::vector<double> natural = design.natural(run);
+    if (experimentAt(natural).layout.bound.settings.experiment.kind != ExperimentKind::PilingTest)
+      throw std::invalid_argument("calibrate needs a piling_test layout (experiment.kind: "
+                                  "piling_test), e.g. configs/piling_test.yaml");
     for (std::size_t i = 0; i < natural.size(); ++i) {
       lowest[i] = std::min(lowest[i], natural[i]);
       highest[i] = std::max(highest[i], natural[i]);
     }
   }
+  // A factor must reach the heap: its lowest and highest value in the design, the others at
+  // their centre, must give different piling inputs (twin/piling_experiment.h), or the
+  // response would be flat.
   std::vector<double> centre;
-  for (const doe::Factor& factor : design.factors)
-    centre.push_back(0.5 * (factor.low + factor.high));
+  for (std::size_t i = 0; i < design.factors.size(); ++i)
+    centre.push_back(0.5 * (lowest[i] + highest[i]));
   const auto inputsAt = [&](std::size_t i, double value) {
     std::vector<double> natural = centre;
     natural[i] = value;
-    const StripExperiment experiment =
-        loadStripExperiment(options.layout.config, runOverrides(options, design, natural));
+    const StripExperiment experiment = experimentAt(natural);
     return pilingInputs(experiment.layout.bound.settings, experiment.species());
   };
   for (std::size_t i = 0; i < design.factors.size(); ++i) {
@@ -93,8 +92,7 @@ int runCalibrate(const CalibrateOptions& options, CommandContext& context) {
   int evaluations = 0;
   const int total = static_cast<int>(design.runs.size()) * options.replicates;
   const doe::Evaluator evaluate = [&](const std::vector<double>& natural, int repetition) {
-    const std::vector<std::string> overrides = runOverrides(options, design, natural);
-    const StripExperiment experiment = loadStripExperiment(options.layout.config, overrides);
+    const StripExperiment experiment = experimentAt(natural);
     std::vector<std::pair<std::string, std::string>> point;
     for (size_t i = 0; i < design.factors.size(); ++i)
       point.emplace_back(design.factors[i].name, fmt::format("{:.17g}", natural[i]));
