@@ -22,6 +22,7 @@ add_library(seedtwin_soil STATIC
   bed/bed_file.cpp
   bed/bed_file.h
   bed/bed_state.h
+  bed/pair_histories.h
   bed/clump.cpp
   bed/clump.h
   bed/fnv_hash.h

@@ -65,10 +65,13 @@ inline std::uint64_t pairKey(std::uint32_t lo, std::uint32_t hi) {
   return (static_cast<std::uint64_t>(lo) << 32) | hi;
 }
 
-// The history as seen from the other sphere: force and torque springs change sign.
+// The history as seen from the other sphere: force and torque springs change sign. Written as
+// 0 - x so that a zero spring stays +0.0 (a law that never writes a spring, such as
+// Hertz-Mindlin without rolling resistance, keeps the one stored, and the state hash is of
+// bits).
 inline ContactHistory mirrored(ContactHistory history) {
-  history.tangential_spring = -history.tangential_spring;
-  history.rolling_spring = -history.rolling_spring;
+  history.tangential_spring = Vec3::Zero() - history.tangential_spring;
+  history.rolling_spring = Vec3::Zero() - history.rolling_spring;
   return history;
 }
 

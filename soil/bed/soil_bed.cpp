@@ -410,9 +410,9 @@ std::vector<KeyedHistory> SoilBed::Impl::listedPairHistories() const {
       const std::uint32_t id_i = spheres.id[i];
       const std::uint32_t id_j = spheres.id[list.partners[pair]];
       if (id_i < id_j) {
-        listed.push_back({pairKey(id_i, id_j), pair_history[pair]});
+        listed.push_back({pairKey(id_i, id_j), pair_history.get(pair)});
       } else {
-        listed.push_back({pairKey(id_j, id_i), mirrored(pair_history[pair])});
+        listed.push_back({pairKey(id_j, id_i), mirrored(pair_history.get(pair))});
       }
     }
   }
@@ -516,21 +516,20 @@ void SoilBed::Impl::rebuild() {
   for (std::size_t sphere = 0; sphere < sphere_count; ++sphere) {
     reverse_offsets[sphere + 1] += reverse_offsets[sphere];
   }
-  reverse_pairs.resize(pair_count);
+  reverse_slot.resize(pair_count);
   {
     std::vector<std::uint32_t> fill(reverse_offsets.begin(), reverse_offsets.end() - 1);
     for (std::size_t i = 0; i < sphere_count; ++i) {
       for (std::uint32_t pair = list.offsets[i]; pair < list.offsets[i + 1]; ++pair) {
-        reverse_pairs[fill[list.partners[pair]]++] = pair;
+        reverse_slot[pair] = fill[list.partners[pair]]++;
       }
     }
   }
 
   // Contact histories survive the rebuild by the stable ids of their spheres.
-  pair_history.assign(pair_count, ContactHistory{});
+  pair_history.assign(pair_count);
   pair_touching.assign(pair_count, 0);
-  pair_force.assign(pair_count, Vec3::Zero());
-  pair_torque_j.assign(pair_count, Vec3::Zero());
+  reverse_reaction.assign(pair_count, PairReaction{});
   std::vector<std::uint8_t> used_listed(listed_pairs.size(), 0);
   std::vector<std::uint8_t> used_dormant(dormant_pairs.size(), 0);
   for (std::size_t i = 0; i < sphere_count; ++i) {
@@ -542,7 +541,7 @@ void SoilBed::Impl::rebuild() {
           findHistoryIn(listed_pairs, used_listed, dormant_pairs, used_dormant,
                         forward ? pairKey(id_i, id_j) : pairKey(id_j, id_i));
       if (history != nullptr) {
-        pair_history[pair] = forward ? *history : mirrored(*history);
+        pair_history.set(pair, forward ? *history : mirrored(*history));
         pair_touching[pair] = 1;
       }
     }
@@ -612,9 +611,7 @@ void PairBatch::reserve(std::size_t pairs) {
     return;
   }
   // One entry more than asked: storePairResults reads one entry ahead.
-  touching.resize(pairs + 1);
-  for (std::vector<std::uint32_t>* indices :
-       {&owner, &listed_slot, &pair, &sphere_i, &sphere_j, &body_i, &body_j}) {
+  for (std::vector<std::uint32_t>* indices : {&pair, &sphere_i, &sphere_j, &body_i, &body_j}) {
     indices->resize(pairs + 1);
   }
   for (std::vector<double>* values :
@@ -627,83 +624,67 @@ void PairBatch::reserve(std::size_t pairs) {
   law.reserve(pairs + 1);
 }
 
-// Stage 1a: the distance test of the listed pairs [first_pair, first_pair + pair_count), owned
-// by the spheres in `owner` (local index), as one vector loop.
-SEEDTWIN_VECTOR_CLONES
-void SoilBed::Impl::listedPairDistances(std::size_t pair_count, PairBatch& batch) const {
-  const std::uint32_t* __restrict owner = batch.owner.data();
-  const std::uint32_t* __restrict partner = list.partners.data() + batch.first_pair;
+// Stage 1: the distance test of every pair listed by the spheres in_play_spheres[first, last)
+// (their pairs are consecutive in the list: spheres out of play list none), one pass per
+// sphere over its partners. The touching ones are written to the batch compacted (branch-free:
+// every pair is written at the next free entry, the count advances only for a touching one),
+// with their separation (minimum image of x_i - x_j) and its square; the ones that just
+// separated forget their history. Returns the number of touching pairs.
+std::size_t SoilBed::Impl::collectTouchingPairs(std::size_t first, std::size_t last,
+                                                PairBatch& batch) {
+  const std::uint32_t* __restrict offsets = list.offsets.data();
+  const std::uint32_t* __restrict partners = list.partners.data();
   const double* __restrict centres = spheres.position.data()->data();
   const double* __restrict radius = spheres.radius.data();
+  std::uint32_t* __restrict pair_out = batch.pair.data();
+  std::uint32_t* __restrict sphere_i = batch.sphere_i.data();
+  std::uint32_t* __restrict sphere_j = batch.sphere_j.data();
   double* __restrict separation_x = batch.separation_x.data();
   double* __restrict separation_y = batch.separation_y.data();
   double* __restrict separation_z = batch.separation_z.data();
   double* __restrict distance_squared = batch.distance_squared.data();
-  double* __restrict touching = batch.touching.data();
   // Half a period, or infinity along a direction that is not periodic (no offset exceeds it).
   const double length = image.length;
   const double width = image.width;
   const double infinity = std::numeric_limits<double>::infinity();
   const double half_length = image.periodic_x ? 0.5 * length : infinity;
   const double half_width = image.periodic_y ? 0.5 * width : infinity;
-#pragma omp simd
-  for (std::size_t q = 0; q < pair_count; ++q) {
-    const std::uint32_t i = owner[q];
-    const std::uint32_t j = partner[q];
-    // PeriodicImage::shortest, branch-free
-    const double offset_x = centres[3 * i] - centres[3 * j];
-    const double offset_y = centres[3 * i + 1] - centres[3 * j + 1];
-    const double offset_z = centres[3 * i + 2] - centres[3 * j + 2];
-    const double x = offset_x > half_length    ? offset_x - length
-                     : offset_x < -half_length ? offset_x + length
-                                               : offset_x;
-    const double y = offset_y > half_width    ? offset_y - width
-                     : offset_y < -half_width ? offset_y + width
-                                              : offset_y;
-
-    const double contact_range = radius[i] + radius[j];
-    const double squared = x * x + y * y + offset_z * offset_z;
-    separation_x[q] = x;
-    separation_y[q] = y;
-    separation_z[q] = offset_z;
-    distance_squared[q] = squared;
-    touching[q] = squared < contact_range * contact_range ? 1.0 : 0.0;
-  }
-}
-
-// Stage 1: the distance test of every pair listed by the spheres in_play_spheres[first, last)
-// (their pairs are consecutive in the list: spheres out of play list none). The touching ones
-// are listed in the batch (branch-free: every pair is written, the count advances only for a
-// touching one); the ones that just separated forget their history. Returns the number of
-// touching pairs.
-std::size_t SoilBed::Impl::collectTouchingPairs(std::size_t first, std::size_t last,
-                                                PairBatch& batch) {
-  const std::uint32_t* __restrict offsets = list.offsets.data();
-  const std::size_t first_pair = offsets[in_play_spheres[first]];
-  const std::size_t pair_count = offsets[in_play_spheres[last - 1] + 1] - first_pair;
-  std::uint32_t* __restrict owner = batch.owner.data();
+  std::size_t count = 0;
   for (std::size_t k = first; k < last; ++k) {
     const std::uint32_t i = in_play_spheres[k];
+    const double x_i = centres[3 * i];
+    const double y_i = centres[3 * i + 1];
+    const double z_i = centres[3 * i + 2];
+    const double radius_i = radius[i];
     for (std::uint32_t pair = offsets[i]; pair < offsets[i + 1]; ++pair) {
-      owner[pair - first_pair] = i;
+      const std::uint32_t j = partners[pair];
+      // PeriodicImage::shortest, branch-free
+      const double offset_x = x_i - centres[3 * j];
+      const double offset_y = y_i - centres[3 * j + 1];
+      const double offset_z = z_i - centres[3 * j + 2];
+      const double x = offset_x > half_length    ? offset_x - length
+                       : offset_x < -half_length ? offset_x + length
+                                                 : offset_x;
+      const double y = offset_y > half_width    ? offset_y - width
+                       : offset_y < -half_width ? offset_y + width
+                                                : offset_y;
+      const double contact_range = radius_i + radius[j];
+      const double squared = x * x + y * y + offset_z * offset_z;
+      const bool touches = squared < contact_range * contact_range;
+      pair_out[count] = pair;
+      sphere_i[count] = i;
+      sphere_j[count] = j;
+      separation_x[count] = x;
+      separation_y[count] = y;
+      separation_z[count] = offset_z;
+      distance_squared[count] = squared;
+      if (!touches && pair_touching[pair]) { // the contact just ended: it forgets its history
+        pair_touching[pair] = 0;
+        pair_history.reset(pair);
+        reverse_reaction[reverse_slot[pair]] = PairReaction{};
+      }
+      count += touches ? 1 : 0;
     }
-  }
-  batch.first_pair = first_pair;
-  listedPairDistances(pair_count, batch);
-  const double* __restrict touching = batch.touching.data();
-  std::uint32_t* __restrict slot = batch.listed_slot.data();
-  std::size_t count = 0;
-  for (std::size_t q = 0; q < pair_count; ++q) {
-    const std::size_t pair = first_pair + q;
-    const bool touches = touching[q] != 0.0;
-    if (!touches && pair_touching[pair]) { // the contact just ended: it forgets its history
-      pair_touching[pair] = 0;
-      pair_history[pair] = ContactHistory{};
-      pair_force[pair].setZero();
-      pair_torque_j[pair].setZero();
-    }
-    slot[count] = static_cast<std::uint32_t>(q);
-    count += touches ? 1 : 0;
   }
   return count;
 }
@@ -713,14 +694,9 @@ std::size_t SoilBed::Impl::collectTouchingPairs(std::size_t first, std::size_t l
 // scalar expressions they replace (Eigen sums left to right), so the results are the same bits.
 SEEDTWIN_VECTOR_CLONES
 void SoilBed::Impl::pairKinematics(std::size_t count, PairBatch& batch) const {
-  const std::uint32_t* __restrict listed_slot = batch.listed_slot.data();
-  const std::uint32_t* __restrict owner = batch.owner.data();
-  const std::uint32_t* __restrict partner = list.partners.data() + batch.first_pair;
   const std::uint32_t* __restrict sphere_bodies = spheres.body.data();
-  const std::uint32_t first_pair = static_cast<std::uint32_t>(batch.first_pair);
-  std::uint32_t* __restrict pair_out = batch.pair.data();
-  std::uint32_t* __restrict sphere_i = batch.sphere_i.data();
-  std::uint32_t* __restrict sphere_j = batch.sphere_j.data();
+  const std::uint32_t* __restrict sphere_i = batch.sphere_i.data();
+  const std::uint32_t* __restrict sphere_j = batch.sphere_j.data();
   std::uint32_t* __restrict body_i = batch.body_i.data();
   std::uint32_t* __restrict body_j = batch.body_j.data();
   const double* __restrict separation_x = batch.separation_x.data();
@@ -754,25 +730,21 @@ void SoilBed::Impl::pairKinematics(std::size_t count, PairBatch& batch) const {
   const double step = dt;
 #pragma omp simd
   for (std::size_t c = 0; c < count; ++c) {
-    const std::uint32_t q = listed_slot[c];
-    const std::uint32_t i = owner[q];
-    const std::uint32_t j = partner[q];
+    const std::uint32_t i = sphere_i[c];
+    const std::uint32_t j = sphere_j[c];
     const std::uint32_t bi = sphere_bodies[i];
     const std::uint32_t bj = sphere_bodies[j];
-    pair_out[c] = first_pair + q;
-    sphere_i[c] = i;
-    sphere_j[c] = j;
     body_i[c] = bi;
     body_j[c] = bj;
     const double radius_i = radii[i];
     const double radius_j = radii[j];
     const double contact_range = radius_i + radius_j;
-    const double distance = std::sqrt(distance_squared[q]);
+    const double distance = std::sqrt(distance_squared[c]);
     const double delta = contact_range - distance;
     const double inverse_distance = 1.0 / distance;
-    const double nx = separation_x[q] * inverse_distance; // from j to i
-    const double ny = separation_y[q] * inverse_distance;
-    const double nz = separation_z[q] * inverse_distance;
+    const double nx = separation_x[c] * inverse_distance; // from j to i
+    const double ny = separation_y[c] * inverse_distance;
+    const double nz = separation_z[c] * inverse_distance;
     // Contact point in the middle of the overlap; lever arms from each centre of mass.
     const double reach_i = -(radius_i - 0.5 * delta);
     const double reach_j = radius_j - 0.5 * delta;
@@ -829,8 +801,10 @@ void SoilBed::Impl::pairLaw(const SoilCall& soil_call, std::size_t count, PairBa
   HertzMindlinBatch& law = batch.law;
   if constexpr (std::is_same_v<SoilCall, HertzMindlinCall>) {
     if (soil_call.law->rolling.friction == 0.0) {
+      // Only the tangential spring: the law has no other history (the rest stays zero).
+      Vec3* __restrict springs = pair_history.tangential_spring.data();
       for (std::size_t c = 0; c < count; ++c) {
-        const Vec3& spring = pair_history[batch.pair[c]].tangential_spring;
+        const Vec3& spring = springs[batch.pair[c]];
         law.spring_x[c] = spring.x();
         law.spring_y[c] = spring.y();
         law.spring_z[c] = spring.z();
@@ -840,9 +814,7 @@ void SoilBed::Impl::pairLaw(const SoilCall& soil_call, std::size_t count, PairBa
       std::fill_n(batch.rolling_y.begin(), count, 0.0);
       std::fill_n(batch.rolling_z.begin(), count, 0.0);
       for (std::size_t c = 0; c < count; ++c) {
-        ContactHistory& history = pair_history[batch.pair[c]];
-        history = ContactHistory{};
-        history.tangential_spring = Vec3(law.spring_x[c], law.spring_y[c], law.spring_z[c]);
+        springs[batch.pair[c]] = Vec3(law.spring_x[c], law.spring_y[c], law.spring_z[c]);
       }
       return;
     }
@@ -865,9 +837,9 @@ void SoilBed::Impl::pairLaw(const SoilCall& soil_call, std::size_t count, PairBa
       kinematics.rolling_inertia = reducedRollingInertia(body_i, spheres.radius[batch.sphere_i[c]],
                                                          body_j, spheres.radius[batch.sphere_j[c]]);
     }
-    ContactHistory& history = pair_history[batch.pair[c]];
-    const ContactResult result = soil_call(kinematics, history);
-    history = result.history;
+    const std::uint32_t pair = batch.pair[c];
+    const ContactResult result = soil_call(kinematics, pair_history.get(pair));
+    pair_history.set(pair, result.history);
     law.force_x[c] = result.force.x();
     law.force_y[c] = result.force.y();
     law.force_z[c] = result.force.z();
@@ -930,14 +902,15 @@ void SoilBed::Impl::storePairResults(std::size_t first, std::size_t last, std::s
   const double* __restrict torque_j_y = batch.torque_j_y.data();
   const double* __restrict torque_j_z = batch.torque_j_z.data();
   const std::uint32_t* __restrict pairs = batch.pair.data();
-  Vec3* __restrict forces = pair_force.data();
-  Vec3* __restrict torques_j = pair_torque_j.data();
+  PairReaction* __restrict reactions = reverse_reaction.data();
+  const std::uint32_t* __restrict slots = reverse_slot.data();
   std::uint8_t* __restrict touching = pair_touching.data();
   for (std::size_t c = 0; c < count; ++c) {
     const std::uint32_t pair = pairs[c];
     touching[pair] = 1;
-    forces[pair] = Vec3(force_x[c], force_y[c], force_z[c]);
-    torques_j[pair] = Vec3(torque_j_x[c], torque_j_y[c], torque_j_z[c]);
+    PairReaction& reaction = reactions[slots[pair]];
+    reaction.force = Vec3(force_x[c], force_y[c], force_z[c]);
+    reaction.torque_j = Vec3(torque_j_x[c], torque_j_y[c], torque_j_z[c]);
     if (law.overlap[c] > batch.overlap_allowance[c] && (!failure.failed || pair < failure.order)) {
       const std::uint32_t i = batch.sphere_i[c];
       const std::uint32_t j = batch.sphere_j[c];
@@ -949,10 +922,10 @@ void SoilBed::Impl::storePairResults(std::size_t first, std::size_t last, std::s
                         std::to_string(settings.max_overlap_fraction) + ") of the radius";
     }
   }
-  // Per listing sphere, in list order: a pair that does not touch adds zero (as the per-pair
-  // arrays hold for it), a touching one its force and torque. The batch's arrays have one
-  // entry beyond `count`, so the read ahead of the last touching pair stays inside them.
-  const std::uint32_t* __restrict offsets = list.offsets.data();
+  // Per listing sphere, in list order, the sums over its touching pairs (the batch holds them
+  // in pair order, so each sphere's are one run). The pairs that do not touch are left out:
+  // they would add +0.0, which changes no sum (a sum that starts at +0.0 is never -0.0).
+  const std::uint32_t* __restrict owners = batch.sphere_i.data();
   std::size_t c = 0;
   for (std::size_t k = first; k < last; ++k) {
     const std::uint32_t i = in_play_spheres[k];
@@ -962,16 +935,13 @@ void SoilBed::Impl::storePairResults(std::size_t first, std::size_t last, std::s
     double sum_tx = 0.0;
     double sum_ty = 0.0;
     double sum_tz = 0.0;
-    const std::uint32_t end = offsets[i + 1];
-    for (std::uint32_t pair = offsets[i]; pair < end; ++pair) {
-      const bool hit = (c < count) & (pairs[c] == pair);
-      sum_fx += hit ? force_x[c] : 0.0;
-      sum_fy += hit ? force_y[c] : 0.0;
-      sum_fz += hit ? force_z[c] : 0.0;
-      sum_tx += hit ? torque_i_x[c] : 0.0;
-      sum_ty += hit ? torque_i_y[c] : 0.0;
-      sum_tz += hit ? torque_i_z[c] : 0.0;
-      c += hit ? 1 : 0;
+    for (; c < count && owners[c] == i; ++c) {
+      sum_fx += force_x[c];
+      sum_fy += force_y[c];
+      sum_fz += force_z[c];
+      sum_tx += torque_i_x[c];
+      sum_ty += torque_i_y[c];
+      sum_tz += torque_i_z[c];
     }
     listed_force[i] = Vec3(sum_fx, sum_fy, sum_fz);
     listed_torque[i] = Vec3(sum_tx, sum_ty, sum_tz);
@@ -1103,9 +1073,8 @@ void SoilBed::Impl::gatherBodyForce(std::uint32_t body) {
     Vec3 sphere_force = listed_force[sphere];
     Vec3 sphere_torque = listed_torque[sphere];
     for (std::uint32_t k = reverse_offsets[sphere]; k < reverse_offsets[sphere + 1]; ++k) {
-      const std::uint32_t pair = reverse_pairs[k];
-      sphere_force -= pair_force[pair];
-      sphere_torque += pair_torque_j[pair];
+      sphere_force -= reverse_reaction[k].force;
+      sphere_torque += reverse_reaction[k].torque_j;
     }
     for (std::uint32_t slot = wall_offsets[sphere]; slot < wall_offsets[sphere + 1]; ++slot) {
       sphere_force += wall_force[slot];
@@ -1762,7 +1731,7 @@ std::vector<BedContact> SoilBed::contacts() const {
       contact.effective_radius = bed.spheres.radius[i] * bed.spheres.radius[j] /
                                  (bed.spheres.radius[i] + bed.spheres.radius[j]);
       contact.normal = separation.normalized();
-      contact.force = bed.pair_force[pair];
+      contact.force = bed.reverse_reaction[bed.reverse_slot[pair]].force;
       contact.normal_force = contact.force.dot(contact.normal);
       found.push_back(contact);
     }

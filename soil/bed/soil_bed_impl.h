@@ -5,6 +5,7 @@
 #include "soil/bed/bed_state.h"
 #include "soil/bed/clump.h"
 #include "soil/bed/neighbour_search.h"
+#include "soil/bed/pair_histories.h"
 #include "soil/bed/soil_bed.h"
 
 #include <algorithm>
@@ -18,6 +19,12 @@ namespace seedtwin::soil {
 struct WallContactSlot {
   std::uint32_t sphere = 0;
   int wall = 0;
+};
+
+// The result of one listed pair that its partner j collects in gatherBodyForce.
+struct PairReaction {
+  Vec3 force = Vec3::Zero();    // on the listing sphere i (j gets minus this), N
+  Vec3 torque_j = Vec3::Zero(); // about the centre of sphere j, N m
 };
 
 struct ExternalBody {
@@ -49,17 +56,13 @@ struct HealthFailure {
 // as arrays (one entry per touching pair, in pair order), so that the contact kinematics and
 // the batched Hertz-Mindlin law run as vector loops. Sized once and reused every step.
 struct PairBatch {
-  // per listed pair of the batch (local index q = pair - first_pair)
-  std::size_t first_pair = 0;
-  std::vector<std::uint32_t> owner;                             // the sphere that lists it
-  std::vector<double> separation_x, separation_y, separation_z; // minimum image of x_i - x_j, m
-  std::vector<double> distance_squared;                         // m^2
-  std::vector<double> touching; // 1 or 0 (a double: SSE2 vectorises the test only at that width)
-  // per touching pair (index c), in pair order
-  std::vector<std::uint32_t> listed_slot; // its q
-  std::vector<std::uint32_t> pair;        // index into the neighbour list
+  // per touching pair (index c), in pair order; written for every listed pair at the next
+  // free entry, so sized for the batch's listed pairs
+  std::vector<std::uint32_t> pair; // index into the neighbour list
   std::vector<std::uint32_t> sphere_i, sphere_j;
   std::vector<std::uint32_t> body_i, body_j;
+  std::vector<double> separation_x, separation_y, separation_z; // minimum image of x_i - x_j, m
+  std::vector<double> distance_squared;                         // m^2
   // From the centre of sphere i (j) to the contact point in the middle of the overlap, m
   std::vector<double> lever_i_x, lever_i_y, lever_i_z;
   std::vector<double> lever_j_x, lever_j_y, lever_j_z;
@@ -107,7 +110,6 @@ public:
   // The stages of pairAndWallForces for the spheres in_play_spheres[first, last) and the
   // `count` touching pairs they list, collected in `batch`.
   std::size_t collectTouchingPairs(std::size_t first, std::size_t last, PairBatch& batch);
-  void listedPairDistances(std::size_t pair_count, PairBatch& batch) const;
   void pairKinematics(std::size_t count, PairBatch& batch) const;
   template <class SoilCall>
   void pairLaw(const SoilCall& soil_call, std::size_t count, PairBatch& batch);
@@ -150,12 +152,16 @@ public:
   // neighbour list and per-pair data
   CellGrid grid;
   HalfNeighbourList list;
-  std::vector<std::uint32_t> reverse_offsets; // pairs where a sphere is the partner j
-  std::vector<std::uint32_t> reverse_pairs;
-  std::vector<ContactHistory> pair_history;
+  // The pairs where a sphere is the partner j, in CSR form by j (ascending pair order within a
+  // sphere): reverse_slot[pair] is the pair's place there.
+  std::vector<std::uint32_t> reverse_offsets;
+  std::vector<std::uint32_t> reverse_slot;
+  PairHistories pair_history;
   std::vector<std::uint8_t> pair_touching;
-  std::vector<Vec3> pair_force;    // on the listing sphere i, N
-  std::vector<Vec3> pair_torque_j; // about the centre of sphere j, N m
+  // What sphere j of each listed pair gets, stored by reverse slot: the pair loop writes it
+  // once, scattered, and gatherBodyForce reads each sphere's entries in one run (a scattered
+  // read stalls the loop; a scattered write does not). Zero while the pair does not touch.
+  std::vector<PairReaction> reverse_reaction;
   // Per sphere: the sums of force and torque (about its centre) over the pairs it lists, in
   // list order (the first part of gatherBodyForce's fixed order), written by the pair loop.
   std::vector<Vec3> listed_force;
