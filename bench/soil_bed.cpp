@@ -18,7 +18,7 @@
 // one seed-like external body (three 2 mm spheres in a row, 7 mm long) resting on the surface
 // and rolling along x at 0.2 m/s, active region 3.5 mm (half a seed diameter). Counters:
 // steps_per_s, active_particles (bodies integrated at the last step), rebuilds and the time
-// split per step.
+// split per step. A fixed 200 iterations (see registerBenchmarks).
 
 #include "soil_bed_workloads.h"
 
@@ -178,7 +178,13 @@ void registerBenchmarks() {
   {
     const std::string name = "soil_bed/window_active/" +
                              std::to_string(tileBed(settledWindowPatch(), 4, 4).sphereCount());
-    benchmark::RegisterBenchmark(name.c_str(), stepActiveWindow)->Unit(benchmark::kMillisecond);
+    // A fixed run of 200 x 50 steps (44 ms, the body travels 9 mm): the body is driven at a
+    // fixed height, and run on for longer (a larger --benchmark_min_time used to let it) it
+    // ploughs into the grains ahead of it until the overlap check stops the bed (between
+    // 10 000 and 15 000 steps).
+    benchmark::RegisterBenchmark(name.c_str(), stepActiveWindow)
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(200);
   }
   struct Size {
     int particles;
