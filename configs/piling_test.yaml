@@ -9,7 +9,11 @@ experiment:
   kind: piling_test
 
 piling:
-  length_mm: 60
+  # The paper does not give the box's size. 40 mm long: the 250 seeds stand about 30 mm high,
+  # and when the plate lifts the box drains into one free slope from the back wall out onto
+  # the soil (a 60 mm box kept a plateau of seeds inside, whose tallest seed moved the start
+  # of the fit: docs/validation.md).
+  length_mm: 40
   width_mm: 60
   height_mm: 150
   seed_count: 250

@@ -127,9 +127,8 @@ PileRecord runPile(const PilingInputs& inputs, std::uint64_t seed, int replicate
   }
 
   // The heap's surface runs from the back wall, over the seeds left in the box, through the
-  // opening and down onto the soil: the profile is taken along x from the back wall, so a
-  // box that drains only partly still shows its slope (the seeds outside alone may be too
-  // few layers to have one).
+  // opening and down onto the soil: the profile is taken along x from the back wall. In a box
+  // short enough to drain (configs/piling_test.yaml) that surface is one free slope.
   std::vector<analysis::HeapSurfacePoint> tops;
   for (size_t i = 0; i < handles.size(); ++i) {
     const machines::RigidBodyState state = world.state(handles[i]);
@@ -142,6 +141,10 @@ PileRecord runPile(const PilingInputs& inputs, std::uint64_t seed, int replicate
   analysis::HeapProfileSettings profile;
   profile.bin_width = model.axes.width;
   const analysis::AngleOfRepose angle = analysis::angleOfRepose(tops, profile);
+  profile.outflow_start = box_settings.length;
+  const analysis::AngleOfRepose outflow = analysis::angleOfRepose(tops, profile);
+  record.outflow_angle = outflow.angle;
+  record.outflow_bins_fitted = outflow.bins_fitted;
   record.angle = angle.angle;
   record.bins_fitted = angle.bins_fitted;
   record.peak_height = angle.peak_height;

@@ -33,8 +33,14 @@ struct PileRecord {
   double angle = 0.0;       // rad, angle of repose
   int bins_fitted = 0;      // profile bins in the slope fit
   double peak_height = 0.0; // m
-  int seeds_out = 0;        // seeds that left the box
-  bool settled = false;     // every seed came to rest before run.time_limit_s
+  // The same rule on the bins beyond the box's opening only (the paper's wording, section
+  // 3.1: "the part of the soybean that flowed out of the loading box"), for comparison: at
+  // a few hundred seeds that part is two or three seed layers high and its one-seed toe
+  // flattens the line (docs/validation.md).
+  double outflow_angle = 0.0; // rad
+  int outflow_bins_fitted = 0;
+  int seeds_out = 0;    // seeds that left the box
+  bool settled = false; // every seed came to rest before run.time_limit_s
   double wall_seconds = 0.0;
   long long steps = 0;
   // The surface profile the angle was fitted to: highest seed top per bin along the outflow

@@ -26,8 +26,13 @@ AngleOfRepose angleOfRepose(const std::vector<HeapSurfacePoint>& seed_tops,
     result.profile.push_back({(bin + 0.5) * settings.bin_width, highest[static_cast<size_t>(bin)]});
   if (result.profile.empty())
     return result;
+  auto outflow = result.profile.begin();
+  while (outflow != result.profile.end() && outflow->distance < settings.outflow_start)
+    ++outflow;
+  if (outflow == result.profile.end())
+    return result; // nothing beyond the opening
   const auto peak = std::max_element(
-      result.profile.begin(), result.profile.end(),
+      outflow, result.profile.end(),
       [](const HeapSurfacePoint& a, const HeapSurfacePoint& b) { return a.height < b.height; });
   result.peak_height = peak->height;
   if (result.peak_height <= 0.0)

@@ -7,6 +7,7 @@
 #include "twin/plots/chart.h"
 #include "twin/strip_experiment.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <iostream>
@@ -51,15 +52,24 @@ int runPiling(const RunOptions& options, CommandContext& context) {
       series.points.push_back({point.distance * 1e3, point.height * 1e3, 0.0});
     panel.series.push_back(series);
   }
+  // The opening, as tall as the tallest profile (the outflow-only angle is fitted beyond it).
+  double tallest = 0.0;
+  for (const PileRecord& pile : run.piles)
+    for (const analysis::HeapSurfacePoint& point : pile.profile)
+      tallest = std::max(tallest, point.height);
+  panel.series.push_back(
+      {"box opening",
+       {{layout.piling.length * 1e3, 0.0, 0.0}, {layout.piling.length * 1e3, tallest * 1e3, 0.0}}});
   plots::writeChart({panel}, output.stagePath("heap_profiles.png"),
                     output.stagePath("heap_profiles.svg"));
   output.commit();
   double mean = 0.0;
   for (const PileRecord& pile : run.piles) {
-    std::cout << fmt::format("heap {}: angle of repose {:.2f} deg ({} seeds out, {} bins, {:.0f} "
-                             "s, {} steps){}\n",
+    std::cout << fmt::format("heap {}: angle of repose {:.2f} deg ({} seeds out, {} bins; the "
+                             "outflow alone {:.2f} deg, {} bins; {:.0f} s, {} steps){}\n",
                              pile.replicate, pile.angle * 180.0 / std::numbers::pi, pile.seeds_out,
-                             pile.bins_fitted, pile.wall_seconds, pile.steps,
+                             pile.bins_fitted, pile.outflow_angle * 180.0 / std::numbers::pi,
+                             pile.outflow_bins_fitted, pile.wall_seconds, pile.steps,
                              pile.settled ? "" : " NOT SETTLED");
     mean += pile.angle / static_cast<double>(run.piles.size());
   }
