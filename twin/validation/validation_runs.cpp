@@ -48,9 +48,11 @@ ConditionMeasurements runPiling(const PlannedCondition& planned, const TwinOptio
   for (const PileRecord& pile : run.piles) {
     measurements.replicates[Measure::Angle].push_back(pile.angle * kDegrees);
     measurements.not_settled += pile.settled ? 0 : 1;
-    heaps.push_back(fmt::format("{} seeds out, {} profile bins fitted{}", pile.seeds_out,
-                                pile.bins_fitted,
-                                pile.bins_fitted == 0 ? " (no heap formed: angle 0)" : ""));
+    heaps.push_back(fmt::format("{} seeds out, {} profile bins fitted{}; the outflow alone "
+                                "{:.2f} deg from {} bins",
+                                pile.seeds_out, pile.bins_fitted,
+                                pile.bins_fitted == 0 ? " (no heap formed: angle 0)" : "",
+                                pile.outflow_angle * kDegrees, pile.outflow_bins_fitted));
   }
   // Whether a heap formed at all is part of the finding, not only its angle.
   measurements.note = "heaps: " + fmt::format("{}", fmt::join(heaps, "; "));
