@@ -26,12 +26,15 @@ struct PairHistories {
   std::vector<Vec3> tangential_spring; // N
   std::vector<PlasticPairState> plastic;
   std::vector<Vec3> rolling_spring; // N m
+  // Only type-C rolling resistance stores a rolling spring (soil/contact/tangential_spring.h;
+  // type A and none return a zero one): without it the array is left empty.
+  bool keeps_rolling_spring = true;
 
   // `count` fresh histories (a contact that has not touched yet).
   void assign(std::size_t count) {
     tangential_spring.assign(count, Vec3::Zero());
     plastic.assign(count, PlasticPairState{});
-    rolling_spring.assign(count, Vec3::Zero());
+    rolling_spring.assign(keeps_rolling_spring ? count : 0, Vec3::Zero());
   }
   std::size_t size() const { return tangential_spring.size(); }
 
@@ -43,7 +46,9 @@ struct PairHistories {
     history.adhesive_stiffness = state.adhesive_stiffness;
     history.adhesive_branch = state.adhesive_branch;
     history.tangential_spring = tangential_spring[pair];
-    history.rolling_spring = rolling_spring[pair];
+    if (keeps_rolling_spring) {
+      history.rolling_spring = rolling_spring[pair];
+    }
     return history;
   }
 
@@ -51,7 +56,9 @@ struct PairHistories {
     plastic[pair] = PlasticPairState{history.max_overlap, history.plastic_overlap,
                                      history.adhesive_stiffness, history.adhesive_branch};
     tangential_spring[pair] = history.tangential_spring;
-    rolling_spring[pair] = history.rolling_spring;
+    if (keeps_rolling_spring) {
+      rolling_spring[pair] = history.rolling_spring;
+    }
   }
 
   void reset(std::size_t pair) { set(pair, ContactHistory{}); }

@@ -175,6 +175,7 @@ SoilBed::Impl::Impl(const SoilBedSettings& settings_in, const BedDomain& domain_
       options.model == SoilContactModel::Eepa
           ? settings.soil_soil.rolling_model == RollingResistanceModel::ElasticPlasticSpring
           : options.hertz_mindlin.rolling_model == RollingResistanceModel::ElasticPlasticSpring;
+  pair_history.keeps_rolling_spring = needs_rolling_inertia; // both: type-C rolling
   if (options.model == SoilContactModel::Eepa) {
     laws.eepa_soil = makeEepaLaw(settings.soil_soil, soil_pair);
     laws.eepa_wall = makeEepaLaw(settings.soil_soil, soil_pair);

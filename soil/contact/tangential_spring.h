@@ -75,9 +75,11 @@ inline Vec3 turnIntoTangentPlane(const Vec3& stored, const ContactKinematics& ki
   return in_plane * std::sqrt(stored_squared / in_plane_squared);
 }
 
-inline TangentialStage tangentialForce(const Vec3& stored_spring,
-                                       const ContactKinematics& kinematics, double stiffness,
-                                       double damping_coefficient, double coulomb_limit) {
+// Always inlined: GCC left it a call in eepaContact, which passes and returns it through
+// memory once per contact and step. Inlining changes no operation.
+[[gnu::always_inline]] inline TangentialStage
+tangentialForce(const Vec3& stored_spring, const ContactKinematics& kinematics, double stiffness,
+                double damping_coefficient, double coulomb_limit) {
   const Vec3& normal = kinematics.normal;
   const Vec3 tangential_velocity =
       kinematics.relative_velocity - kinematics.relative_velocity.dot(normal) * normal;
