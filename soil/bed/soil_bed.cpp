@@ -171,11 +171,14 @@ SoilBed::Impl::Impl(const SoilBedSettings& settings_in, const BedDomain& domain_
   // soil's own material (docs/soil.md), which is also what the benchmark workload specifies.
   const ElasticPair soil_pair = makeElasticPair(soil_youngs, nu, soil_youngs, nu);
   laws.model = options.model;
-  needs_rolling_inertia =
+  // Type-C rolling (Ai et al. 2011) is the only model with a rolling spring to keep and the
+  // only one whose dashpot reads the rolling inertia.
+  const bool type_c_rolling =
       options.model == SoilContactModel::Eepa
           ? settings.soil_soil.rolling_model == RollingResistanceModel::ElasticPlasticSpring
           : options.hertz_mindlin.rolling_model == RollingResistanceModel::ElasticPlasticSpring;
-  pair_history.keeps_rolling_spring = needs_rolling_inertia; // both: type-C rolling
+  needs_rolling_inertia = type_c_rolling;
+  pair_history.keeps_rolling_spring = type_c_rolling;
   if (options.model == SoilContactModel::Eepa) {
     laws.eepa_soil = makeEepaLaw(settings.soil_soil, soil_pair);
     laws.eepa_wall = makeEepaLaw(settings.soil_soil, soil_pair);
@@ -611,18 +614,17 @@ void PairBatch::reserve(std::size_t pairs) {
   if (pairs <= capacity()) {
     return;
   }
-  // One entry more than asked: storePairResults reads one entry ahead.
   for (std::vector<std::uint32_t>* indices : {&pair, &sphere_i, &sphere_j, &body_i, &body_j}) {
-    indices->resize(pairs + 1);
+    indices->resize(pairs);
   }
   for (std::vector<double>* values :
        {&separation_x, &separation_y, &separation_z, &distance_squared, &lever_i_x,
         &lever_i_y,    &lever_i_z,    &lever_j_x,    &lever_j_y,        &lever_j_z,
         &rolling_x,    &rolling_y,    &rolling_z,    &torque_i_x,       &torque_i_y,
         &torque_i_z,   &torque_j_x,   &torque_j_y,   &torque_j_z,       &overlap_allowance}) {
-    values->resize(pairs + 1);
+    values->resize(pairs);
   }
-  law.reserve(pairs + 1);
+  law.reserve(pairs);
 }
 
 // Stage 1: the distance test of every pair listed by the spheres in_play_spheres[first, last)

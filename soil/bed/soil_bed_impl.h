@@ -72,7 +72,7 @@ struct PairBatch {
   std::vector<double> overlap_allowance; // m, max_overlap_fraction x the smaller radius
   HertzMindlinBatch law;                 // kinematics in, forces and springs out
 
-  std::size_t capacity() const { return pair.empty() ? 0 : pair.size() - 1; }
+  std::size_t capacity() const { return pair.size(); }
   void reserve(std::size_t pairs);
 };
 

@@ -82,7 +82,7 @@ TEST(AngleOfRepose, FitsTheOutflowBeyondTheOpening) {
   EXPECT_NEAR(outflow.angle / kDegree, 22.0, 0.3);
   EXPECT_NEAR(outflow.peak_height, 0.026, 1e-3);
   EXPECT_GT(std::abs(whole.angle / kDegree - 22.0), 3.0)
-      << "the whole-profile rule is the one the outflow rule replaces: it must differ here";
+      << "the whole-profile rule (the shipped one) must differ here, or the case shows nothing";
   EXPECT_GT(outflow.bins_fitted, 40);
 }
 
