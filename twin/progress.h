@@ -1,7 +1,8 @@
 #pragma once
 // A progress line for long runs: simulated time, steps per second, active particles and
-// the estimated time left. On a terminal it redraws in place; otherwise (a log file, CI)
-// it prints a plain line every few seconds so logs stay readable.
+// the estimated time left, both taken over the time since the previous line. On a terminal
+// it redraws in place; otherwise (a log file, CI) it prints a plain line every few seconds so
+// logs stay readable.
 
 #include <cstdint>
 #include <functional>
@@ -36,8 +37,15 @@ private:
   bool is_terminal_;
   std::function<double()> wall_clock_;
   double interval_;
-  double start_time_;
+  // Where the previous line (or the start) stood: the window the next line's rates cover.
+  struct Mark {
+    double wall_time = 0.0; // s
+    std::int64_t steps = 0;
+    double simulated_time = 0.0; // s
+  };
+  Mark window_;
   double last_print_ = -1.0e300;
+  static constexpr double kShortestWindow = 0.05; // s of wall clock
 };
 
 // Seconds from a steady clock.
