@@ -9,6 +9,7 @@
 #include "machines/throwing_rig.h"
 #include "seeds/seed_lot_settings.h"
 #include "soil/bed/soil_bed_settings.h"
+#include "soil/contact/eepa_parameters.h"
 
 #include <optional>
 
@@ -53,6 +54,8 @@ struct SeedSoilOverrides {
   std::optional<double> restitution;      // 1
   std::optional<double> sliding_friction; // 1
   std::optional<double> rolling_friction; // 1
+  std::optional<double> surface_energy;   // gamma, J/m^2
+  std::optional<soil::PullOffForceRule> pull_off_rule;
 };
 
 struct Layout {

@@ -171,6 +171,9 @@ std::string pilingKeyHint(const std::string& key) {
   if (key == "seed_soil.rolling_friction")
     return "the heap rests on the rigid soil, whose rolling friction is "
            "tray.rigid.rolling_friction";
+  if (key == "seed_soil.pull_off_rule")
+    return "the heap rests on the rigid soil, whose pull-off force follows from "
+           "seed_soil.surface_energy_jpm2 alone";
   if (key == "seed_soil.restitution")
     return "the heap rests on the rigid soil, whose restitution is tray.rigid.restitution";
   if (key.starts_with("soil."))

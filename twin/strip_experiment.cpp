@@ -13,6 +13,10 @@ SeedSpecies StripExperiment::species() const {
       overrides.sliding_friction.value_or(species.seed_soil.sliding_friction);
   species.seed_soil.rolling_friction =
       overrides.rolling_friction.value_or(species.seed_soil.rolling_friction);
+  species.seed_soil.surface_energy =
+      overrides.surface_energy.value_or(species.seed_soil.surface_energy);
+  species.seed_soil.pull_off_rule =
+      overrides.pull_off_rule.value_or(species.seed_soil.pull_off_rule);
   return species;
 }
 

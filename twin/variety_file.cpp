@@ -66,12 +66,14 @@ void checkVarietyRules(const config::BoundConfig<VarietyFile>& bound,
                      seed.hundred_seed_mass * 1e3, ellipsoid_mass * 1e3,
                      100.0 * kHundredSeedMassTolerance)});
   // The contact parameters have the soil-soil defaults of EepaParameters; a variety that
-  // forgot one would silently get the soil's value.
+  // forgot one would silently get the soil's value. The two model choices the paper does not
+  // print (rolling model, pull-off rule) keep their documented defaults.
   for (const auto& field : config::varietySchema().fields) {
     const bool contact_key =
         field.path.starts_with("seed_seed.") || field.path.starts_with("seed_soil.");
-    if (contact_key && !field.path.ends_with(".rolling_model") &&
-        !bound.origins.contains(field.path))
+    const bool model_choice =
+        field.path.ends_with(".rolling_model") || field.path.ends_with(".pull_off_rule");
+    if (contact_key && !model_choice && !bound.origins.contains(field.path))
       issues.push_back({whereSet(bound, layers, field.path),
                         fmt::format("missing key '{}' ({}): a variety file gives every contact "
                                     "parameter of the paper's Table 1 (seed_seed) and Table 9 "

@@ -10,6 +10,7 @@ namespace seedtwin::config {
 template <class Root>
 void describeEepaKeys(SectionBuilder<Root, soil::EepaParameters> section) {
   using soil::EepaParameters;
+  using soil::PullOffForceRule;
   using soil::RollingResistanceModel;
   section
       .number("restitution", &EepaParameters::restitution, units::none, openClosed(0, 1),
@@ -33,7 +34,12 @@ void describeEepaKeys(SectionBuilder<Root, soil::EepaParameters> section) {
       .choice("rolling_model", &EepaParameters::rolling_model,
               {{"constant_torque", RollingResistanceModel::ConstantTorque},
                {"elastic_plastic_spring", RollingResistanceModel::ElasticPlasticSpring}},
-              "Rolling resistance model: type A (eq. 12) or type C (Ai et al. 2011).");
+              "Rolling resistance model: type A (eq. 12) or type C (Ai et al. 2011).")
+      .choice("pull_off_rule", &EepaParameters::pull_off_rule,
+              {{"contact_patch", PullOffForceRule::ContactPatch},
+               {"effective_radius", PullOffForceRule::EffectiveRadius}},
+              "How the surface energy gives the limit force (not printed in the paper): "
+              "-(3/2) pi gamma a with a = sqrt(R* delta_max), or the JKR -(3/2) pi gamma R*.");
 }
 
 } // namespace seedtwin::config

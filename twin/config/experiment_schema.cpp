@@ -23,7 +23,14 @@ void describeExperimentKeys(SectionBuilder<Layout, Layout>& root) {
       .optionalNumber("sliding_friction", &SeedSoilOverrides::sliding_friction, units::none,
                       closed(0, 2), "Seed-soil coefficient of sliding (static) friction.")
       .optionalNumber("rolling_friction", &SeedSoilOverrides::rolling_friction, units::none,
-                      closed(0, 2), "Seed-soil coefficient of rolling friction.");
+                      closed(0, 2), "Seed-soil coefficient of rolling friction.")
+      .optionalNumber("surface_energy_jpm2", &SeedSoilOverrides::surface_energy,
+                      units::joule_per_m2, closed(0, 100), "Seed-soil surface energy gamma.")
+      .optionalChoice("pull_off_rule", &SeedSoilOverrides::pull_off_rule,
+                      {{"contact_patch", soil::PullOffForceRule::ContactPatch},
+                       {"effective_radius", soil::PullOffForceRule::EffectiveRadius}},
+                      "How the seed-soil surface energy gives the limit force "
+                      "(soil/contact/eepa.h).");
   root.section("throwing", &Layout::throwing,
                "The seed-throwing rig (paper section 4.1), used when experiment.kind is "
                "throwing_test.")

@@ -194,27 +194,32 @@ public:
   template <class Enum>
   SectionBuilder& choice(const std::string& key, Enum Section::*member,
                          std::vector<std::pair<std::string, Enum>> names, std::string doc) {
-    FieldSpec<Root>& field = add(key, FieldKind::Choice, std::move(doc));
-    for (const auto& [name, value] : names)
-      field.choices.push_back(name);
-    Access access = access_;
-    View view = view_;
-    const std::vector<std::string> choices = field.choices;
-    field.read = [access, member, names,
-                  choices](Root& root, const YAML::Node& node) -> std::optional<std::string> {
-      int index = 0;
-      if (auto problem = detail::readChoiceIndex(node, choices, index))
-        return problem;
-      access(root).*member = names[static_cast<size_t>(index)].second;
-      return std::nullopt;
-    };
-    field.write = [view, member, names](const Root& root) {
-      for (const auto& [name, value] : names)
-        if (value == view(root).*member)
-          return name;
-      return std::string("?");
-    };
-    return *this;
+    return choiceField(
+        key, choiceNames(names), std::move(doc),
+        [member, names](Section& section, size_t index) { section.*member = names[index].second; },
+        [member, names](const Section& section) {
+          return nameOfChoice(names, section.*member).value_or("?");
+        });
+  }
+
+  // A choice that may stay unset (written `unset`), like optionalNumber.
+  template <class Enum>
+  SectionBuilder& optionalChoice(const std::string& key, std::optional<Enum> Section::*member,
+                                 std::vector<std::pair<std::string, Enum>> names, std::string doc) {
+    std::vector<std::string> choices = choiceNames(names);
+    choices.push_back("unset");
+    return choiceField(
+        key, std::move(choices), std::move(doc),
+        [member, names](Section& section, size_t index) {
+          if (index < names.size())
+            section.*member = names[index].second;
+          else
+            section.*member = std::nullopt;
+        },
+        [member, names](const Section& section) {
+          const std::optional<Enum>& value = section.*member;
+          return value ? nameOfChoice(names, *value).value_or("?") : std::string("unset");
+        });
   }
 
   SectionBuilder& numberList(const std::string& key, std::vector<double> Section::*member,
@@ -291,6 +296,45 @@ private:
 
   Schema<Root>& schema_;
   std::string prefix_;
+  template <class Enum>
+  static std::vector<std::string>
+  choiceNames(const std::vector<std::pair<std::string, Enum>>& names) {
+    std::vector<std::string> choices;
+    for (const auto& [name, value] : names)
+      choices.push_back(name);
+    return choices;
+  }
+
+  template <class Enum>
+  static std::optional<std::string>
+  nameOfChoice(const std::vector<std::pair<std::string, Enum>>& names, Enum value) {
+    for (const auto& [name, candidate] : names)
+      if (candidate == value)
+        return name;
+    return std::nullopt;
+  }
+
+  // A choice key: `store` receives the index of the value read into `choices`, `show` names the
+  // section's current value.
+  template <class Store, class Show>
+  SectionBuilder& choiceField(const std::string& key, std::vector<std::string> choices,
+                              std::string doc, Store store, Show show) {
+    FieldSpec<Root>& field = add(key, FieldKind::Choice, std::move(doc));
+    field.choices = choices;
+    Access access = access_;
+    View view = view_;
+    field.read = [access, store, choices](Root& root,
+                                          const YAML::Node& node) -> std::optional<std::string> {
+      int index = 0;
+      if (auto problem = detail::readChoiceIndex(node, choices, index))
+        return problem;
+      store(access(root), static_cast<size_t>(index));
+      return std::nullopt;
+    };
+    field.write = [view, show](const Root& root) { return show(view(root)); };
+    return *this;
+  }
+
   Access access_;
   View view_;
 };

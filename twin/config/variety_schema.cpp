@@ -49,10 +49,10 @@ const Schema<VarietyFile>& varietySchema() {
         .required();
     describeEepaKeys(root.section("seed_seed", &VarietyFile::seed_seed,
                                   "EEPA contact between two seeds (the paper's Table 1); every "
-                                  "key but rolling_model must be given."));
+                                  "key but rolling_model and pull_off_rule must be given."));
     describeEepaKeys(root.section("seed_soil", &VarietyFile::seed_soil,
                                   "EEPA contact between a seed and a soil particle (Table 9); "
-                                  "every key but rolling_model must be given."));
+                                  "every key but rolling_model and pull_off_rule must be given."));
     return built;
   }();
   return schema;

@@ -128,6 +128,24 @@ TEST(LayoutConfig, UnknownEnumValueListsTheValidOnes) {
                                   "tray_on_belt, bare_belt)");
 }
 
+TEST(LayoutConfig, AnOptionalChoiceStaysUnsetTakesAValueAndListsTheValidOnes) {
+  testing::ConfigFiles files;
+  const std::string path = files.write("x.yaml", layoutWith("speed_mps: 1"));
+  EXPECT_FALSE(loadLayout(path, {}).bound.settings.seed_soil.pull_off_rule.has_value());
+  const LoadedLayout set = loadLayout(path, {"seed_soil.pull_off_rule=effective_radius"});
+  EXPECT_EQ(set.bound.settings.seed_soil.pull_off_rule, soil::PullOffForceRule::EffectiveRadius);
+  EXPECT_FALSE(loadLayout(path, {"seed_soil.pull_off_rule=effective_radius",
+                                 "seed_soil.pull_off_rule=unset"})
+                   .bound.settings.seed_soil.pull_off_rule.has_value());
+  EXPECT_EQ(errorOf(path, {"seed_soil.pull_off_rule=jkr"}),
+            "--set seed_soil.pull_off_rule=jkr: 'seed_soil.pull_off_rule' has unknown value 'jkr' "
+            "(valid: contact_patch, effective_radius, unset)");
+  const std::string printed = resolvedYaml(layoutSchema(), set.bound.settings, nullptr);
+  EXPECT_NE(printed.find("pull_off_rule: effective_radius"), std::string::npos) << printed;
+  const LoadedLayout reread = loadLayout(files.write("resolved.yaml", printed), {});
+  EXPECT_EQ(reread.bound.settings.seed_soil.pull_off_rule, soil::PullOffForceRule::EffectiveRadius);
+}
+
 TEST(LayoutConfig, MissingRequiredKeyIsNamed) {
   testing::ConfigFiles files;
   const std::string path = files.write("x.yaml", "version: 1\nbelt:\n  speed_mps: 1\n");
