@@ -1,10 +1,12 @@
 // Claims (paper section 5.2, Figures 11-12, on the twin's throwing rig): seeds dropped onto
 // the soil barely bounce, and they roll further on a plane inclined 15 degrees than on a
 // flat one (the paper: SN42 rolls 5.09 mm at 0 deg and 43.16 mm at 15 deg), and come to rest.
-// Label `long` (14 min). It fails today (2026-12-13): from 100 mm the seed rolled 0.75 mm on
-// the flat plane but 508 mm on 15 degrees without coming to rest in 2 s: the twin's seed-soil
-// rolling resistance and crater cannot hold a seed on a slope the paper's seeds stop on
-// after 43 mm. Issue "Diagnose" is where this is to be explained.
+// Label `long` (14 min). It fails today (2026-12-14): from 100 mm the seed rolled 0.75 mm on
+// the flat plane but 508 mm on 15 degrees without coming to rest in 2 s. The cause, measured
+// (docs/diagnosis.md, "The 15-degree roll on the DEM bed"): a seed either stays in its impact
+// crater or climbs out and rolls on, because on the stiff bed (soil shear modulus 1e7 Pa)
+// nothing holds it; a larger active region does not help, a softer soil (3e6 Pa: 2 of 3
+// drops rest) or the JKR pull-off rule does. The soil's stiffness is to be calibrated.
 
 #include "twin/throwing_experiment.h"
 #include "twin_fixture.h"
