@@ -14,6 +14,7 @@ namespace seedtwin {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using testing::runCommand;
 using testing::seedtwinCommand;
 
@@ -73,6 +74,24 @@ TEST(Cli, ThrowingTestGridChecksEveryPointBeforeDroppingAnything) {
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_THAT(result.err, HasSubstr("throwing.height_mm"));
   EXPECT_FALSE(std::filesystem::exists(out)) << "no partial throws.csv";
+}
+
+TEST(Cli, ThrowingTestNamesTheDropsThatDidNotComeToRest) {
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / "seedtwin-cli-throw-unsettled";
+  std::filesystem::remove_all(out);
+  // On the rigid soil a seed dropped 150 mm lands at 0.18 s and rests about 0.1 s later.
+  const std::string layout = "run configs/throwing_test.yaml --set tray.soil_model=rigid --set "
+                             "throwing.replicates=3 --out " +
+                             out.string();
+  const auto cut_short = runCommand(seedtwinCommand(layout + " --set run.time_limit_s=0.2"));
+  EXPECT_EQ(cut_short.exit_code, 0) << cut_short.err;
+  EXPECT_THAT(cut_short.err, HasSubstr("3 seed(s) did not come to rest within run.time_limit_s "
+                                       "= 0.2 s (replicate 0, 1, 2 in throws.csv)"));
+  const auto long_enough = runCommand(seedtwinCommand(layout + " --set run.time_limit_s=1"));
+  EXPECT_EQ(long_enough.exit_code, 0) << long_enough.err;
+  EXPECT_THAT(long_enough.err, Not(HasSubstr("did not come to rest")));
+  std::filesystem::remove_all(out);
 }
 
 TEST(Cli, StripRunRejectsAGridAndPointsToSweep) {

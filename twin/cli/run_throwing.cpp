@@ -11,17 +11,19 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <iostream>
+#include <vector>
 
 namespace seedtwin::cli {
 
 namespace {
 
 struct ConditionSummary {
-  double mean_bounce = 0.0; // m
-  double mean_roll = 0.0;   // m
-  double sd_roll = 0.0;     // m
-  int unsettled = 0;
+  double mean_bounce = 0.0;              // m
+  double mean_roll = 0.0;                // m
+  double sd_roll = 0.0;                  // m
+  std::vector<int> unsettled_replicates; // the drops that had not come to rest at the end
 };
 
 ConditionSummary summariseCondition(const ThrowingRun& run) {
@@ -30,7 +32,8 @@ ConditionSummary summariseCondition(const ThrowingRun& run) {
   for (const ThrowRecord& record : run.throws) {
     summary.mean_bounce += record.bounce / count;
     summary.mean_roll += record.roll / count;
-    summary.unsettled += record.settled ? 0 : 1;
+    if (!record.settled)
+      summary.unsettled_replicates.push_back(record.replicate);
   }
   for (const ThrowRecord& record : run.throws)
     summary.sd_roll += std::pow(record.roll - summary.mean_roll, 2);
@@ -88,10 +91,12 @@ int runThrowing(const RunOptions& options, CommandContext& context) {
         orientationName(layout.throwing.orientation), summary.mean_bounce * 1e3,
         summary.mean_roll * 1e3, summary.sd_roll * 1e3, result.throws.size(),
         result.statistics.wall_seconds);
-    if (summary.unsettled > 0)
-      context.logger->warn("{} seed(s) did not come to rest within run.time_limit_s = {} s; "
-                           "their bounce and roll are those reached by then",
-                           summary.unsettled, layout.run.time_limit);
+    if (!summary.unsettled_replicates.empty())
+      context.logger->warn("{} seed(s) did not come to rest within run.time_limit_s = {} s "
+                           "(replicate {} in throws.csv); their bounce and roll are those "
+                           "reached by then",
+                           summary.unsettled_replicates.size(), layout.run.time_limit,
+                           fmt::join(summary.unsettled_replicates, ", "));
   }
   io::OutputSet output(options.out);
   output.stageText("throws.csv", csv);
