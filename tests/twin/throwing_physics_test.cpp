@@ -6,7 +6,7 @@
 // (docs/diagnosis.md, "The 15-degree roll on the DEM bed"): a seed either stays in its impact
 // crater or climbs out and rolls on, because on the stiff bed (soil shear modulus 1e7 Pa)
 // nothing holds it; a larger active region does not help, a softer soil does in some drops
-// (2e6-3e6 Pa: 3 of 6 rest), and so did the JKR pull-off rule on every pair, but not on the
+// (2e6-3e6 Pa: 7 of 16 rest), and so did the JKR pull-off rule on every pair, but not on the
 // seed-soil pair alone. The soil's stiffness is to be calibrated.
 
 #include "twin/throwing_experiment.h"
