@@ -2,7 +2,8 @@
 // replicate at rest with its lowest point exactly the drop height above the soil, measured
 // along the vertical even on an inclined plane; the chosen seed axis meets the soil; the
 // replicates fall on different bed locations with different seeds of the lot; the plan is
-// reproducible from the seed; throws.csv has the paper's columns.
+// reproducible from the seed; throws.csv has the paper's columns; the layout's seed_soil
+// overrides replace exactly the values they name in the variety's Table 9 row.
 
 #include "machines/soil_tray.h"
 #include "seeds/seed_models.h"
@@ -112,6 +113,20 @@ TEST(ThrowingRig, RigHasNoBeltAndTiltsTheTray) {
       throwingBench({"throwing.inclination_deg=10", "belt.speed_mps=1.5"}, species);
   EXPECT_EQ(layout.belt.speed, 0.0);
   EXPECT_NEAR(layout.tray.inclination_along, 10.0 * std::numbers::pi / 180.0, 1e-15);
+}
+
+TEST(ThrowingRig, SeedSoilOverridesReplaceOnlyTheValuesTheyName) {
+  SeedSpecies table9;
+  throwingBench({}, table9);
+  EXPECT_DOUBLE_EQ(table9.seed_soil.surface_energy, 0.5) << "Table 9, SN42-soil";
+  EXPECT_EQ(table9.seed_soil.pull_off_rule, soil::PullOffForceRule::ContactPatch);
+  SeedSpecies overridden;
+  throwingBench({"seed_soil.surface_energy_jpm2=0.2", "seed_soil.pull_off_rule=effective_radius"},
+                overridden);
+  EXPECT_DOUBLE_EQ(overridden.seed_soil.surface_energy, 0.2);
+  EXPECT_EQ(overridden.seed_soil.pull_off_rule, soil::PullOffForceRule::EffectiveRadius);
+  EXPECT_DOUBLE_EQ(overridden.seed_soil.sliding_friction, table9.seed_soil.sliding_friction);
+  EXPECT_DOUBLE_EQ(overridden.seed_soil.rolling_friction, table9.seed_soil.rolling_friction);
 }
 
 TEST(ThrowingRig, ThrowsCsvHasThePaperColumns) {

@@ -7,10 +7,15 @@
 
 namespace seedtwin::config {
 
+// The names of the pull-off rules (soil/contact/eepa_parameters.h), for every key that picks one.
+inline std::vector<std::pair<std::string, soil::PullOffForceRule>> pullOffRuleNames() {
+  return {{"contact_patch", soil::PullOffForceRule::ContactPatch},
+          {"effective_radius", soil::PullOffForceRule::EffectiveRadius}};
+}
+
 template <class Root>
 void describeEepaKeys(SectionBuilder<Root, soil::EepaParameters> section) {
   using soil::EepaParameters;
-  using soil::PullOffForceRule;
   using soil::RollingResistanceModel;
   section
       .number("restitution", &EepaParameters::restitution, units::none, openClosed(0, 1),
@@ -35,9 +40,7 @@ void describeEepaKeys(SectionBuilder<Root, soil::EepaParameters> section) {
               {{"constant_torque", RollingResistanceModel::ConstantTorque},
                {"elastic_plastic_spring", RollingResistanceModel::ElasticPlasticSpring}},
               "Rolling resistance model: type A (eq. 12) or type C (Ai et al. 2011).")
-      .choice("pull_off_rule", &EepaParameters::pull_off_rule,
-              {{"contact_patch", PullOffForceRule::ContactPatch},
-               {"effective_radius", PullOffForceRule::EffectiveRadius}},
+      .choice("pull_off_rule", &EepaParameters::pull_off_rule, pullOffRuleNames(),
               "How the surface energy gives the limit force (not printed in the paper): "
               "-(3/2) pi gamma a with a = sqrt(R* delta_max), or the JKR -(3/2) pi gamma R*.");
 }

@@ -1,6 +1,7 @@
 // The keys that choose a layout's experiment, set up its rigs and override the variety's
 // seed-soil contact.
 
+#include "twin/config/eepa_schema.h"
 #include "twin/config/layout_schema.h"
 
 namespace seedtwin::config {
@@ -26,9 +27,7 @@ void describeExperimentKeys(SectionBuilder<Layout, Layout>& root) {
                       closed(0, 2), "Seed-soil coefficient of rolling friction.")
       .optionalNumber("surface_energy_jpm2", &SeedSoilOverrides::surface_energy,
                       units::joule_per_m2, closed(0, 100), "Seed-soil surface energy gamma.")
-      .optionalChoice("pull_off_rule", &SeedSoilOverrides::pull_off_rule,
-                      {{"contact_patch", soil::PullOffForceRule::ContactPatch},
-                       {"effective_radius", soil::PullOffForceRule::EffectiveRadius}},
+      .optionalChoice("pull_off_rule", &SeedSoilOverrides::pull_off_rule, pullOffRuleNames(),
                       "How the seed-soil surface energy gives the limit force "
                       "(soil/contact/eepa.h).");
   root.section("throwing", &Layout::throwing,

@@ -294,8 +294,6 @@ private:
       throw std::logic_error("schema key '" + key + "' must end in '" + unit.suffix + "'");
   }
 
-  Schema<Root>& schema_;
-  std::string prefix_;
   template <class Enum>
   static std::vector<std::string>
   choiceNames(const std::vector<std::pair<std::string, Enum>>& names) {
@@ -335,6 +333,8 @@ private:
     return *this;
   }
 
+  Schema<Root>& schema_;
+  std::string prefix_;
   Access access_;
   View view_;
 };
