@@ -189,6 +189,11 @@ void buildHalfNeighbourList(const NeighbourInput& input, const CellGrid& grid, i
   for (const auto& partners : partners_of_thread) {
     list.partners.insert(list.partners.end(), partners.begin(), partners.end());
   }
+  list.owners.resize(list.partners.size());
+  for (std::size_t sphere = 0; sphere < sphere_count; ++sphere) {
+    std::fill(list.owners.begin() + list.offsets[sphere],
+              list.owners.begin() + list.offsets[sphere + 1], static_cast<std::uint32_t>(sphere));
+  }
 }
 
 std::vector<std::pair<std::uint32_t, std::uint32_t>>

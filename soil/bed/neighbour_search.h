@@ -100,6 +100,9 @@ private:
 struct HalfNeighbourList {
   std::vector<std::uint32_t> offsets;
   std::vector<std::uint32_t> partners;
+  // The listing sphere of each pair (offsets inverted), so that the force loop can run over a
+  // range of pairs as one flat, vectorisable loop.
+  std::vector<std::uint32_t> owners;
   std::size_t pairCount() const { return partners.size(); }
 };
 

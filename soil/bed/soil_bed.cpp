@@ -614,80 +614,99 @@ void PairBatch::reserve(std::size_t pairs) {
   if (pairs <= capacity()) {
     return;
   }
-  for (std::vector<std::uint32_t>* indices : {&pair, &sphere_i, &sphere_j, &body_i, &body_j}) {
+  for (std::vector<std::uint32_t>* indices :
+       {&listed_index, &ended_pairs, &pair, &sphere_i, &sphere_j, &body_i, &body_j}) {
     indices->resize(pairs);
   }
   for (std::vector<double>* values :
-       {&separation_x, &separation_y, &separation_z, &distance_squared, &lever_i_x,
-        &lever_i_y,    &lever_i_z,    &lever_j_x,    &lever_j_y,        &lever_j_z,
-        &rolling_x,    &rolling_y,    &rolling_z,    &torque_i_x,       &torque_i_y,
-        &torque_i_z,   &torque_j_x,   &torque_j_y,   &torque_j_z,       &overlap_allowance}) {
+       {&lever_i_x,           &lever_i_y,  &lever_i_z,  &lever_j_x,  &lever_j_y,
+        &lever_j_z,           &rolling_x,  &rolling_y,  &rolling_z,  &torque_i_x,
+        &torque_i_y,          &torque_i_z, &torque_j_x, &torque_j_y, &torque_j_z,
+        &overlap_allowance,   &listed_x,   &listed_y,   &listed_z,   &listed_squared,
+        &listed_range_squared}) {
     values->resize(pairs);
   }
   law.reserve(pairs);
 }
 
-// Stage 1: the distance test of every pair listed by the spheres in_play_spheres[first, last)
-// (their pairs are consecutive in the list: spheres out of play list none), one pass per
-// sphere over its partners. The touching ones are written to the batch compacted (branch-free:
-// every pair is written at the next free entry, the count advances only for a touching one),
-// with their separation (minimum image of x_i - x_j) and its square; the ones that just
-// separated forget their history. Returns the number of touching pairs.
-std::size_t SoilBed::Impl::collectTouchingPairs(std::size_t first, std::size_t last,
-                                                PairBatch& batch) {
-  const std::uint32_t* __restrict offsets = list.offsets.data();
+// Stage 1a: the separation (minimum image of x_i - x_j), its square and the squared contact
+// range of every listed pair in [first_pair, end_pair), as one vector loop over the pairs
+// (the partners' positions are independent loads, which the processor overlaps).
+SEEDTWIN_VECTOR_CLONES
+void SoilBed::Impl::listedSeparations(std::uint32_t first_pair, std::uint32_t end_pair,
+                                      PairBatch& batch) const {
+  const std::uint32_t* __restrict owners = list.owners.data();
   const std::uint32_t* __restrict partners = list.partners.data();
   const double* __restrict centres = spheres.position.data()->data();
   const double* __restrict radius = spheres.radius.data();
-  std::uint32_t* __restrict pair_out = batch.pair.data();
-  std::uint32_t* __restrict sphere_i = batch.sphere_i.data();
-  std::uint32_t* __restrict sphere_j = batch.sphere_j.data();
-  double* __restrict separation_x = batch.separation_x.data();
-  double* __restrict separation_y = batch.separation_y.data();
-  double* __restrict separation_z = batch.separation_z.data();
-  double* __restrict distance_squared = batch.distance_squared.data();
+  double* __restrict listed_x = batch.listed_x.data();
+  double* __restrict listed_y = batch.listed_y.data();
+  double* __restrict listed_z = batch.listed_z.data();
+  double* __restrict listed_squared = batch.listed_squared.data();
+  double* __restrict listed_range_squared = batch.listed_range_squared.data();
   // Half a period, or infinity along a direction that is not periodic (no offset exceeds it).
   const double length = image.length;
   const double width = image.width;
   const double infinity = std::numeric_limits<double>::infinity();
   const double half_length = image.periodic_x ? 0.5 * length : infinity;
   const double half_width = image.periodic_y ? 0.5 * width : infinity;
+  const std::size_t listed = end_pair - first_pair;
+#pragma omp simd
+  for (std::size_t q = 0; q < listed; ++q) {
+    const std::uint32_t i = owners[first_pair + q];
+    const std::uint32_t j = partners[first_pair + q];
+    // PeriodicImage::shortest, branch-free
+    const double offset_x = centres[3 * i] - centres[3 * j];
+    const double offset_y = centres[3 * i + 1] - centres[3 * j + 1];
+    const double offset_z = centres[3 * i + 2] - centres[3 * j + 2];
+    const double x = offset_x > half_length    ? offset_x - length
+                     : offset_x < -half_length ? offset_x + length
+                                               : offset_x;
+    const double y = offset_y > half_width    ? offset_y - width
+                     : offset_y < -half_width ? offset_y + width
+                                              : offset_y;
+    const double contact_range = radius[i] + radius[j];
+    listed_x[q] = x;
+    listed_y[q] = y;
+    listed_z[q] = offset_z;
+    listed_squared[q] = x * x + y * y + offset_z * offset_z;
+    listed_range_squared[q] = contact_range * contact_range;
+  }
+}
+
+// Stage 1b: the touching pairs among those listed by the spheres in_play_spheres[first, last)
+// (their pairs are consecutive in the list: spheres out of play list none), as their indices
+// among the listed ones, compacted (branch-free: every index is written at the next free entry,
+// the count advances only for a touching pair); the ones that just separated forget their
+// history. Returns the number of touching pairs.
+std::size_t SoilBed::Impl::collectTouchingPairs(std::uint32_t first_pair, std::uint32_t end_pair,
+                                                PairBatch& batch) {
+  listedSeparations(first_pair, end_pair, batch);
+  const double* __restrict listed_squared = batch.listed_squared.data();
+  const double* __restrict listed_range_squared = batch.listed_range_squared.data();
+  std::uint8_t* __restrict touching = pair_touching.data();
+  std::uint32_t* __restrict listed_index = batch.listed_index.data();
+  std::uint32_t* __restrict ended_pairs = batch.ended_pairs.data();
+  const std::uint32_t listed = end_pair - first_pair;
   std::size_t count = 0;
-  for (std::size_t k = first; k < last; ++k) {
-    const std::uint32_t i = in_play_spheres[k];
-    const double x_i = centres[3 * i];
-    const double y_i = centres[3 * i + 1];
-    const double z_i = centres[3 * i + 2];
-    const double radius_i = radius[i];
-    for (std::uint32_t pair = offsets[i]; pair < offsets[i + 1]; ++pair) {
-      const std::uint32_t j = partners[pair];
-      // PeriodicImage::shortest, branch-free
-      const double offset_x = x_i - centres[3 * j];
-      const double offset_y = y_i - centres[3 * j + 1];
-      const double offset_z = z_i - centres[3 * j + 2];
-      const double x = offset_x > half_length    ? offset_x - length
-                       : offset_x < -half_length ? offset_x + length
-                                                 : offset_x;
-      const double y = offset_y > half_width    ? offset_y - width
-                       : offset_y < -half_width ? offset_y + width
-                                                : offset_y;
-      const double contact_range = radius_i + radius[j];
-      const double squared = x * x + y * y + offset_z * offset_z;
-      const bool touches = squared < contact_range * contact_range;
-      pair_out[count] = pair;
-      sphere_i[count] = i;
-      sphere_j[count] = j;
-      separation_x[count] = x;
-      separation_y[count] = y;
-      separation_z[count] = offset_z;
-      distance_squared[count] = squared;
-      if (!touches && pair_touching[pair]) { // the contact just ended: it forgets its history
-        pair_touching[pair] = 0;
-        pair_history.reset(pair);
-        reverse_reaction[reverse_slot[pair]] = PairReaction{};
-      }
-      count += touches ? 1 : 0;
-    }
+  std::size_t ended_count = 0;
+  // Branch-free (a third of the listed pairs touch, in no pattern the processor can predict):
+  // every index is written at the next free entry of its list, and the count advances only for
+  // a pair that belongs there.
+  for (std::uint32_t q = 0; q < listed; ++q) {
+    const std::uint32_t pair = first_pair + q;
+    const std::size_t touches = listed_squared[q] < listed_range_squared[q] ? 1 : 0;
+    listed_index[count] = q;
+    ended_pairs[ended_count] = pair;
+    count += touches;
+    ended_count += (touches ^ 1u) & touching[pair];
+  }
+  // The contacts that just ended forget their history.
+  for (std::size_t k = 0; k < ended_count; ++k) {
+    const std::uint32_t pair = ended_pairs[k];
+    touching[pair] = 0;
+    pair_history.reset(pair);
+    reverse_reaction[reverse_slot[pair]] = PairReaction{};
   }
   return count;
 }
@@ -696,16 +715,21 @@ std::size_t SoilBed::Impl::collectTouchingPairs(std::size_t first, std::size_t l
 // velocity at the contact point, R*, m*), as one vector loop. The operations are those of the
 // scalar expressions they replace (Eigen sums left to right), so the results are the same bits.
 SEEDTWIN_VECTOR_CLONES
-void SoilBed::Impl::pairKinematics(std::size_t count, PairBatch& batch) const {
+void SoilBed::Impl::pairKinematics(std::size_t count, std::uint32_t first_pair,
+                                   PairBatch& batch) const {
   const std::uint32_t* __restrict sphere_bodies = spheres.body.data();
-  const std::uint32_t* __restrict sphere_i = batch.sphere_i.data();
-  const std::uint32_t* __restrict sphere_j = batch.sphere_j.data();
+  const std::uint32_t* __restrict owners = list.owners.data();
+  const std::uint32_t* __restrict partners = list.partners.data();
+  const std::uint32_t* __restrict listed_index = batch.listed_index.data();
+  std::uint32_t* __restrict pair_out = batch.pair.data();
+  std::uint32_t* __restrict sphere_i = batch.sphere_i.data();
+  std::uint32_t* __restrict sphere_j = batch.sphere_j.data();
   std::uint32_t* __restrict body_i = batch.body_i.data();
   std::uint32_t* __restrict body_j = batch.body_j.data();
-  const double* __restrict separation_x = batch.separation_x.data();
-  const double* __restrict separation_y = batch.separation_y.data();
-  const double* __restrict separation_z = batch.separation_z.data();
-  const double* __restrict distance_squared = batch.distance_squared.data();
+  const double* __restrict separation_x = batch.listed_x.data();
+  const double* __restrict separation_y = batch.listed_y.data();
+  const double* __restrict separation_z = batch.listed_z.data();
+  const double* __restrict distance_squared = batch.listed_squared.data();
   const double* __restrict radii = spheres.radius.data();
   const double* __restrict arms = spheres.arm.data()->data();
   const double* __restrict velocities = bodies.velocity.data()->data();
@@ -733,8 +757,13 @@ void SoilBed::Impl::pairKinematics(std::size_t count, PairBatch& batch) const {
   const double step = dt;
 #pragma omp simd
   for (std::size_t c = 0; c < count; ++c) {
-    const std::uint32_t i = sphere_i[c];
-    const std::uint32_t j = sphere_j[c];
+    const std::uint32_t q = listed_index[c];
+    const std::uint32_t pair = first_pair + q;
+    const std::uint32_t i = owners[pair];
+    const std::uint32_t j = partners[pair];
+    pair_out[c] = pair;
+    sphere_i[c] = i;
+    sphere_j[c] = j;
     const std::uint32_t bi = sphere_bodies[i];
     const std::uint32_t bj = sphere_bodies[j];
     body_i[c] = bi;
@@ -742,12 +771,12 @@ void SoilBed::Impl::pairKinematics(std::size_t count, PairBatch& batch) const {
     const double radius_i = radii[i];
     const double radius_j = radii[j];
     const double contact_range = radius_i + radius_j;
-    const double distance = std::sqrt(distance_squared[c]);
+    const double distance = std::sqrt(distance_squared[q]);
     const double delta = contact_range - distance;
     const double inverse_distance = 1.0 / distance;
-    const double nx = separation_x[c] * inverse_distance; // from j to i
-    const double ny = separation_y[c] * inverse_distance;
-    const double nz = separation_z[c] * inverse_distance;
+    const double nx = separation_x[q] * inverse_distance; // from j to i
+    const double ny = separation_y[q] * inverse_distance;
+    const double nz = separation_z[q] * inverse_distance;
     // Contact point in the middle of the overlap; lever arms from each centre of mass.
     const double reach_i = -(radius_i - 0.5 * delta);
     const double reach_j = radius_j - 0.5 * delta;
@@ -1036,8 +1065,10 @@ void SoilBed::Impl::pairAndWallForces(const SoilCall& soil_call, const WallCall&
         ++last;
       }
       batch.reserve(listed); // only a sphere with more than kBatchPairs partners grows it
-      const std::size_t count = collectTouchingPairs(first, last, batch);
-      pairKinematics(count, batch);
+      const std::uint32_t first_pair = list.offsets[in_play_spheres[first]];
+      const std::uint32_t end_pair = list.offsets[in_play_spheres[last - 1] + 1];
+      const std::size_t count = collectTouchingPairs(first_pair, end_pair, batch);
+      pairKinematics(count, first_pair, batch);
       pairLaw(soil_call, count, batch);
       storePairResults(first, last, count, batch, failure);
       first = last;

@@ -56,13 +56,18 @@ struct HealthFailure {
 // as arrays (one entry per touching pair, in pair order), so that the contact kinematics and
 // the batched Hertz-Mindlin law run as vector loops. Sized once and reused every step.
 struct PairBatch {
+  // per listed pair of the batch (index q), in pair order: the minimum-image separation
+  // x_i - x_j (m), its square and the square of the contact range (m^2)
+  std::vector<double> listed_x, listed_y, listed_z, listed_squared, listed_range_squared;
+  // the listed pairs whose contact ended this step (neighbour-list indices); written for every
+  // listed pair at the next free entry, like the per-touching-pair arrays below
+  std::vector<std::uint32_t> ended_pairs;
   // per touching pair (index c), in pair order; written for every listed pair at the next
   // free entry, so sized for the batch's listed pairs
-  std::vector<std::uint32_t> pair; // index into the neighbour list
+  std::vector<std::uint32_t> listed_index; // its index q among the batch's listed pairs
+  std::vector<std::uint32_t> pair;         // index into the neighbour list
   std::vector<std::uint32_t> sphere_i, sphere_j;
   std::vector<std::uint32_t> body_i, body_j;
-  std::vector<double> separation_x, separation_y, separation_z; // minimum image of x_i - x_j, m
-  std::vector<double> distance_squared;                         // m^2
   // From the centre of sphere i (j) to the contact point in the middle of the overlap, m
   std::vector<double> lever_i_x, lever_i_y, lever_i_z;
   std::vector<double> lever_j_x, lever_j_y, lever_j_z;
@@ -107,10 +112,13 @@ public:
 
   template <class SoilCall, class WallCall>
   void pairAndWallForces(const SoilCall& soil_call, const WallCall& wall_call);
-  // The stages of pairAndWallForces for the spheres in_play_spheres[first, last) and the
-  // `count` touching pairs they list, collected in `batch`.
-  std::size_t collectTouchingPairs(std::size_t first, std::size_t last, PairBatch& batch);
-  void pairKinematics(std::size_t count, PairBatch& batch) const;
+  // The stages of pairAndWallForces for the pairs [first_pair, end_pair) of the neighbour list
+  // (those of a run of in-play spheres) and the `count` of them that touch, collected in
+  // `batch`.
+  std::size_t collectTouchingPairs(std::uint32_t first_pair, std::uint32_t end_pair,
+                                   PairBatch& batch);
+  void listedSeparations(std::uint32_t first_pair, std::uint32_t end_pair, PairBatch& batch) const;
+  void pairKinematics(std::size_t count, std::uint32_t first_pair, PairBatch& batch) const;
   template <class SoilCall>
   void pairLaw(const SoilCall& soil_call, std::size_t count, PairBatch& batch);
   void storePairResults(std::size_t first, std::size_t last, std::size_t count, PairBatch& batch,

@@ -62,6 +62,13 @@ void expectGridEqualsBruteForce(bool periodic, std::uint64_t default_seed) {
     const auto reference = bruteForceNeighbourPairs(input);
     ASSERT_GT(reference.size(), 500u) << "the random bed is too sparse to test anything";
     EXPECT_EQ(listedPairs(list), reference) << "seed " << seed + trial << ", skin " << skin;
+    // The owner of each pair (what the force loop runs over) names the same pairs.
+    ASSERT_EQ(list.owners.size(), list.partners.size());
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> by_owner;
+    for (std::size_t pair = 0; pair < list.partners.size(); ++pair) {
+      by_owner.emplace_back(list.owners[pair], list.partners[pair]);
+    }
+    EXPECT_EQ(by_owner, reference) << "seed " << seed + trial << ", skin " << skin;
   }
 }
 
@@ -84,6 +91,7 @@ TEST(NeighbourSearch, ListIsTheSameForOneAndTwoThreads) {
   buildHalfNeighbourList(input, grid, 2, two);
   EXPECT_EQ(one.offsets, two.offsets);
   EXPECT_EQ(one.partners, two.partners);
+  EXPECT_EQ(one.owners, two.owners);
 }
 
 TEST(NeighbourSearch, PeriodicImageFindsPairsAcrossTheBoundary) {
