@@ -22,6 +22,9 @@ namespace seedtwin::soil {
 namespace {
 
 constexpr std::uint32_t kNoSlot = std::numeric_limits<std::uint32_t>::max();
+// Above this many spheres the pair loop prefetches its partners' data: the per-pair and
+// per-sphere arrays of 100 000 spheres (some 30 MB) no longer fit the cache.
+constexpr std::size_t kPrefetchAboveSpheres = 100000;
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point start) {
@@ -651,6 +654,12 @@ void SoilBed::Impl::listedSeparations(std::uint32_t first_pair, std::uint32_t en
   const double half_length = image.periodic_x ? 0.5 * length : infinity;
   const double half_width = image.periodic_y ? 0.5 * width : infinity;
   const std::size_t listed = end_pair - first_pair;
+  // The partners' positions ahead of the vector loop, in a bed too large for the cache (see
+  // pairKinematics).
+  const std::size_t prefetch_count = spheres.size() > kPrefetchAboveSpheres ? listed : 0;
+  for (std::size_t q = 0; q < prefetch_count; ++q) {
+    __builtin_prefetch(&centres[3 * partners[first_pair + q]]);
+  }
 #pragma omp simd
   for (std::size_t q = 0; q < listed; ++q) {
     const std::uint32_t i = owners[first_pair + q];
@@ -755,6 +764,15 @@ void SoilBed::Impl::pairKinematics(std::size_t count, std::uint32_t first_pair,
   double* __restrict overlap_allowance = batch.overlap_allowance.data();
   const double overlap_limit = settings.max_overlap_fraction;
   const double step = dt;
+  // The partners' body data ahead of the vector loop's gathers, in a bed too large for the
+  // cache (docs/soil.md, 18 Dec 2026: +4.5 % at 200 000 spheres, -3 % at 50 000, where the data
+  // is in the cache and the prefetches are extra work).
+  const std::size_t prefetch_count = spheres.size() > kPrefetchAboveSpheres ? count : 0;
+  for (std::size_t c = 0; c < prefetch_count; ++c) {
+    const std::uint32_t body = sphere_bodies[partners[first_pair + listed_index[c]]];
+    __builtin_prefetch(&velocities[3 * body]);
+    __builtin_prefetch(&spins[3 * body]);
+  }
 #pragma omp simd
   for (std::size_t c = 0; c < count; ++c) {
     const std::uint32_t q = listed_index[c];
