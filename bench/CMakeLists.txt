@@ -40,3 +40,10 @@ add_executable(soil_bed_hash soil_bed_hash.cpp)
 target_link_libraries(soil_bed_hash PRIVATE seedtwin::soil seedtwin_warnings)
 target_compile_definitions(soil_bed_hash PRIVATE
   SEEDTWIN_BENCH_CACHE_DIR="${CMAKE_BINARY_DIR}/bench/beds")
+
+# The active region against a fully dynamic window over an ensemble of throws (tens of
+# minutes per arm; figures in docs/soil.md, "Active window").
+add_executable(active_region_ensemble active_region_ensemble.cpp)
+target_link_libraries(active_region_ensemble PRIVATE seedtwin::twin CLI11::CLI11 seedtwin_warnings)
+target_compile_definitions(active_region_ensemble PRIVATE
+  SEEDTWIN_BENCH_CACHE_DIR="${CMAKE_BINARY_DIR}/bench/beds")

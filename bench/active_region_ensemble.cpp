@@ -1,0 +1,95 @@
+// The active region's error measured over an ensemble of throws (issue: "the strip-width
+// twin", cost paragraph; docs/soil.md, "Active window"). A single oblique throw on 1 mm
+// grains is chaotic (a speed changed by one part in a billion moves its rest point by 0.4 mm),
+// so the comparison of the active-region bed with a fully dynamic window is made on the
+// distributions of roll and rest offset over throws that land on different grains.
+//
+//   active_region_ensemble --arm active|full --throws N [--first K] [--out FILE.csv]
+//
+// Throw k: SN42 released 150 mm above the tray with 0.3 m/s along travel (the long test
+// StripTwin.ActiveRegionGivesTheRestPositionOfAFullyDynamicBed), landing flat, its release
+// point shifted by (0.37 k, 0.23 k) mm so that each throw meets another arrangement of grains;
+// the same k lands on the same grains in both arms. Arm `active`: the default active region
+// (1.5 seed diameters); arm `full`: every grain of the 2 x 2-tile window integrated. One thread
+// per run; run the two arms as two processes. One CSV row per throw, written when it ends.
+
+#include "seeds/orientation.h"
+#include "twin/soil_patch_cache.h"
+#include "twin/strip_experiment.h"
+#include "twin/strip_twin.h"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+#include <spdlog/sinks/null_sink.h>
+#include <spdlog/spdlog.h>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace seedtwin;
+
+StripRunResult throwOnce(const std::string& arm, int throw_index) {
+  std::vector<std::string> overrides{"run.time_limit_s=1.5", "tray.window_tiles=2"};
+  if (arm == "full") {
+    overrides.emplace_back("soil.active_radius_seed_diameters=100");
+  }
+  const StripExperiment experiment = loadStripExperiment("", overrides);
+  std::mt19937_64 random(5);
+  PlannedSeed seed;
+  seed.release.time = 0.0;
+  seed.release.position =
+      Eigen::Vector3d(0.25 + 0.37e-3 * throw_index, 0.23e-3 * throw_index, 0.15);
+  seed.release.velocity.x() = 0.3;
+  seed.orientation = seeds::impactOrientation(seeds::ImpactOrientation::Horizontal, random);
+  const PatchProvider patches = [](const soil::SoilBedSettings& soil, double depth,
+                                   double patch_size) {
+    static auto logger =
+        std::make_shared<spdlog::logger>("bench", std::make_shared<spdlog::sinks::null_sink_st>());
+    return settledSoilPatch(soil, depth, patch_size,
+                            std::filesystem::path(SEEDTWIN_BENCH_CACHE_DIR), 1, *logger);
+  };
+  return runTwin(experiment.layout.bound.settings, experiment.species(), {seed}, patches,
+                 {.threads = 1, .seed = 5, .progress = {}});
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Active region against a fully dynamic window over an ensemble of throws"};
+  std::string arm = "active";
+  int throws = 16;
+  int first = 0;
+  std::string out;
+  app.add_option("--arm", arm, "active or full")->check(CLI::IsMember({"active", "full"}));
+  app.add_option("--throws", throws, "number of throws")->check(CLI::PositiveNumber);
+  app.add_option("--first", first, "index of the first throw")->check(CLI::NonNegativeNumber);
+  app.add_option("--out", out, "CSV file (default: standard output)");
+  CLI11_PARSE(app, argc, argv);
+
+  std::FILE* file = out.empty() ? stdout : std::fopen(out.c_str(), "w");
+  if (file == nullptr) {
+    std::fprintf(stderr, "cannot write %s\n", out.c_str());
+    return 2;
+  }
+  std::fprintf(file, "arm,throw,settled,impact_x_mm,impact_y_mm,rest_dx_mm,rest_dy_mm,roll_mm,"
+                     "bounce_mm,active_particles_max,wall_s\n");
+  std::fflush(file);
+  for (int k = first; k < first + throws; ++k) {
+    const StripRunResult result = throwOnce(arm, k);
+    const SeedOutcome& seed = result.seeds.at(0);
+    std::fprintf(file, "%s,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%zu,%.1f\n", arm.c_str(), k,
+                 seed.settled ? 1 : 0, seed.impact_point.x() * 1e3, seed.impact_point.y() * 1e3,
+                 (seed.final_position.x() - seed.impact_point.x()) * 1e3,
+                 (seed.final_position.y() - seed.impact_point.y()) * 1e3, seed.roll * 1e3,
+                 seed.bounce * 1e3, result.statistics.active_particles_max,
+                 result.statistics.wall_seconds);
+    std::fflush(file);
+  }
+  if (file != stdout) {
+    std::fclose(file);
+  }
+  return 0;
+}
