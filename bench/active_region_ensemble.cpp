@@ -4,14 +4,16 @@
 // so the comparison of the active-region bed with a fully dynamic window is made on the
 // distributions of roll and rest offset over throws that land on different grains.
 //
-//   active_region_ensemble --arm active|full --throws N [--first K] [--out FILE.csv]
+//   active_region_ensemble --arm active|full|wide --throws N [--first K] [--out FILE.csv]
+//                          [--radius D]
 //
 // Throw k: SN42 released 150 mm above the tray with 0.3 m/s along travel (the long test
 // StripTwin.ActiveRegionGivesTheRestPositionOfAFullyDynamicBed), landing flat, its release
 // point shifted by (0.37 k, 0.23 k) mm so that each throw meets another arrangement of grains;
-// the same k lands on the same grains in both arms. Arm `active`: the default active region
-// (1.5 seed diameters); arm `full`: every grain of the 2 x 2-tile window integrated. One thread
-// per run; run the two arms as two processes. One CSV row per throw, written when it ends.
+// the same k lands on the same grains in every arm. Arm `active`: the default active region
+// (1.5 seed diameters); arm `full`: every grain of the 2 x 2-tile window integrated; arm
+// `wide`: an active region of --radius seed diameters. One thread per run; run the arms as
+// separate processes. One CSV row per throw, written when it ends.
 
 #include "seeds/orientation.h"
 #include "twin/soil_patch_cache.h"
@@ -31,10 +33,12 @@ namespace {
 
 using namespace seedtwin;
 
-StripRunResult throwOnce(const std::string& arm, int throw_index) {
+StripRunResult throwOnce(const std::string& arm, double wide_radius, int throw_index) {
   std::vector<std::string> overrides{"run.time_limit_s=1.5", "tray.window_tiles=2"};
   if (arm == "full") {
     overrides.emplace_back("soil.active_radius_seed_diameters=100");
+  } else if (arm == "wide") {
+    overrides.emplace_back("soil.active_radius_seed_diameters=" + std::to_string(wide_radius));
   }
   const StripExperiment experiment = loadStripExperiment("", overrides);
   std::mt19937_64 random(5);
@@ -63,7 +67,11 @@ int main(int argc, char** argv) {
   int throws = 16;
   int first = 0;
   std::string out;
-  app.add_option("--arm", arm, "active or full")->check(CLI::IsMember({"active", "full"}));
+  double wide_radius = 3.0;
+  app.add_option("--arm", arm, "active, full or wide")
+      ->check(CLI::IsMember({"active", "full", "wide"}));
+  app.add_option("--radius", wide_radius, "active radius of the arm `wide`, seed diameters")
+      ->check(CLI::PositiveNumber);
   app.add_option("--throws", throws, "number of throws")->check(CLI::PositiveNumber);
   app.add_option("--first", first, "index of the first throw")->check(CLI::NonNegativeNumber);
   app.add_option("--out", out, "CSV file (default: standard output)");
@@ -78,7 +86,7 @@ int main(int argc, char** argv) {
                      "bounce_mm,active_particles_max,wall_s\n");
   std::fflush(file);
   for (int k = first; k < first + throws; ++k) {
-    const StripRunResult result = throwOnce(arm, k);
+    const StripRunResult result = throwOnce(arm, wide_radius, k);
     const SeedOutcome& seed = result.seeds.at(0);
     std::fprintf(file, "%s,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%zu,%.1f\n", arm.c_str(), k,
                  seed.settled ? 1 : 0, seed.impact_point.x() * 1e3, seed.impact_point.y() * 1e3,
