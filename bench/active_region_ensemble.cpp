@@ -67,7 +67,9 @@ int main(int argc, char** argv) {
   int throws = 16;
   int first = 0;
   std::string out;
-  double wide_radius = 3.0;
+  // 2 seed diameters by default: at 3 the region already covers the whole 2 x 2-tile window
+  // (4 612 grains, as in the arm `full`).
+  double wide_radius = 2.0;
   app.add_option("--arm", arm, "active, full or wide")
       ->check(CLI::IsMember({"active", "full", "wide"}));
   app.add_option("--radius", wide_radius, "active radius of the arm `wide`, seed diameters")

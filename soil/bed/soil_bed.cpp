@@ -683,11 +683,10 @@ void SoilBed::Impl::listedSeparations(std::uint32_t first_pair, std::uint32_t en
   }
 }
 
-// Stage 1b: the touching pairs among those listed by the spheres in_play_spheres[first, last)
-// (their pairs are consecutive in the list: spheres out of play list none), as their indices
-// among the listed ones, compacted (branch-free: every index is written at the next free entry,
-// the count advances only for a touching pair); the ones that just separated forget their
-// history. Returns the number of touching pairs.
+// Stage 1b: the touching pairs among the listed pairs [first_pair, end_pair) (those of a run of
+// in-play spheres, consecutive in the list: spheres out of play list none), as their indices q
+// among the listed ones, compacted; the ones that just separated forget their history. Returns
+// the number of touching pairs.
 std::size_t SoilBed::Impl::collectTouchingPairs(std::uint32_t first_pair, std::uint32_t end_pair,
                                                 PairBatch& batch) {
   listedSeparations(first_pair, end_pair, batch);

@@ -52,9 +52,10 @@ struct HealthFailure {
   std::string message;
 };
 
-// One thread's scratch of the force loop: the touching pairs of a run of consecutive spheres
-// as arrays (one entry per touching pair, in pair order), so that the contact kinematics and
-// the batched Hertz-Mindlin law run as vector loops. Sized once and reused every step.
+// One thread's scratch of the force loop for a run of consecutive in-play spheres: their listed
+// pairs' separations (one entry per listed pair), then their touching pairs (one entry per
+// touching pair, in pair order), as arrays so that the distance test, the contact kinematics
+// and the batched Hertz-Mindlin law run as vector loops. Sized once and reused every step.
 struct PairBatch {
   // per listed pair of the batch (index q), in pair order: the minimum-image separation
   // x_i - x_j (m), its square and the square of the contact range (m^2)
