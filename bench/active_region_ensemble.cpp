@@ -24,8 +24,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <random>
-#include <spdlog/sinks/null_sink.h>
-#include <spdlog/spdlog.h>
 #include <string>
 #include <vector>
 
@@ -48,13 +46,8 @@ StripRunResult throwOnce(const std::string& arm, double wide_radius, int throw_i
       Eigen::Vector3d(0.25 + 0.37e-3 * throw_index, 0.23e-3 * throw_index, 0.15);
   seed.release.velocity.x() = 0.3;
   seed.orientation = seeds::impactOrientation(seeds::ImpactOrientation::Horizontal, random);
-  const PatchProvider patches = [](const soil::SoilBedSettings& soil, double depth,
-                                   double patch_size) {
-    static auto logger =
-        std::make_shared<spdlog::logger>("bench", std::make_shared<spdlog::sinks::null_sink_st>());
-    return settledSoilPatch(soil, depth, patch_size,
-                            std::filesystem::path(SEEDTWIN_BENCH_CACHE_DIR), 1, *logger);
-  };
+  static const PatchProvider patches =
+      cachedSoilPatches(std::filesystem::path(SEEDTWIN_BENCH_CACHE_DIR), 1, nullptr);
   return runTwin(experiment.layout.bound.settings, experiment.species(), {seed}, patches,
                  {.threads = 1, .seed = 5, .progress = {}});
 }

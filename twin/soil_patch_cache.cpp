@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fmt/format.h>
+#include <map>
+#include <mutex>
+#include <spdlog/sinks/null_sink.h>
 
 namespace seedtwin {
 
@@ -16,9 +19,9 @@ std::filesystem::path defaultCacheFolder() {
   return ".seedtwin-cache";
 }
 
-machines::SoilPatch settledSoilPatch(const soil::SoilBedSettings& soil, double depth,
-                                     double patch_size, const std::filesystem::path& cache_folder,
-                                     int threads, spdlog::logger& logger) {
+namespace {
+
+soil::BedBuildRequest patchRequest(double depth, double patch_size) {
   soil::BedBuildRequest request;
   request.domain.length = patch_size;
   request.domain.width = patch_size;
@@ -31,12 +34,29 @@ machines::SoilPatch settledSoilPatch(const soil::SoilBedSettings& soil, double d
   // Grains dropped from the top of the pouring lattice already hit at ~0.8 m/s; a push on top
   // of that drives soft-soil overlaps past the bed's health limit.
   request.pour_speed = 0.0;
+  return request;
+}
+
+} // namespace
+
+std::filesystem::path soilPatchFile(const std::filesystem::path& cache_folder,
+                                    const soil::SoilBedSettings& soil, double depth,
+                                    double patch_size) {
+  // The hash does not depend on the thread count: a settled bed is the same bit for bit on
+  // any number of threads (soil/bed/soil_bed.h).
+  return cache_folder / fmt::format("soil_patch_{:016x}.bed",
+                                    soil::bedParameterHash(soil, patchRequest(depth, patch_size),
+                                                           soil::SoilBedOptions{}));
+}
+
+machines::SoilPatch settledSoilPatch(const soil::SoilBedSettings& soil, double depth,
+                                     double patch_size, const std::filesystem::path& cache_folder,
+                                     int threads, spdlog::logger& logger) {
+  const soil::BedBuildRequest request = patchRequest(depth, patch_size);
   soil::SoilBedOptions options;
   options.threads = threads;
   std::filesystem::create_directories(cache_folder);
-  const std::filesystem::path file =
-      cache_folder /
-      fmt::format("soil_patch_{:016x}.bed", soil::bedParameterHash(soil, request, options));
+  const std::filesystem::path file = soilPatchFile(cache_folder, soil, depth, patch_size);
   logger.info("soil patch {:.0f} x {:.0f} x {:.1f} mm: {}", patch_size * 1e3, patch_size * 1e3,
               depth * 1e3, file.string());
   soil::CachedBed cached = soil::loadOrBuildSettledBed(
@@ -59,6 +79,26 @@ machines::SoilPatch settledSoilPatch(const soil::SoilBedSettings& soil, double d
                    heights.end());
   patch.surface_height = heights[rank] + 0.5 * soil.particle_diameter;
   return patch;
+}
+
+PatchProvider cachedSoilPatches(std::filesystem::path cache_folder, int threads,
+                                std::shared_ptr<spdlog::logger> logger) {
+  if (!logger)
+    logger = std::make_shared<spdlog::logger>("soil-patch",
+                                              std::make_shared<spdlog::sinks::null_sink_mt>());
+  auto mutex = std::make_shared<std::mutex>();
+  auto patches = std::make_shared<std::map<std::filesystem::path, machines::SoilPatch>>();
+  return [=](const soil::SoilBedSettings& soil, double depth, double patch_size) {
+    const std::lock_guard lock(*mutex);
+    const std::filesystem::path file = soilPatchFile(cache_folder, soil, depth, patch_size);
+    auto found = patches->find(file);
+    if (found == patches->end())
+      found = patches
+                  ->emplace(file, settledSoilPatch(soil, depth, patch_size, cache_folder, threads,
+                                                   *logger))
+                  .first;
+    return found->second;
+  };
 }
 
 } // namespace seedtwin

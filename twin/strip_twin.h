@@ -11,6 +11,7 @@
 #include "soil/contact/eepa_parameters.h"
 #include "twin/io/vtk_files.h"
 #include "twin/layout.h"
+#include "twin/soil_patch_cache.h"
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -111,9 +112,7 @@ struct TwinRunOptions {
   std::function<void(double, double, long long, std::size_t)> progress;
 };
 
-// How a settled soil patch is obtained (cached on disk by the caller).
-using PatchProvider = std::function<machines::SoilPatch(const soil::SoilBedSettings&, double depth,
-                                                        double patch_size)>;
+// How a settled soil patch is obtained: PatchProvider (twin/soil_patch_cache.h).
 
 // One seed the experiment will release: when, where, how fast, how big and how turned.
 struct PlannedSeed {

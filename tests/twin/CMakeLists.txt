@@ -23,6 +23,7 @@ add_executable(twin_tests
   diagnose/diagnosis_report_test.cpp
   diagnose/measured_data_test.cpp
   progress_test.cpp
+  soil_patch_cache_test.cpp
   cli_test.cpp
   seeds_command_test.cpp
   doe/analysis_test.cpp

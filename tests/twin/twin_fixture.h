@@ -8,8 +8,6 @@
 #include "twin/strip_twin.h"
 
 #include <filesystem>
-#include <spdlog/sinks/null_sink.h>
-#include <spdlog/spdlog.h>
 #include <string>
 #include <vector>
 
@@ -26,11 +24,8 @@ inline StripExperiment benchExperiment(const std::vector<std::string>& overrides
 }
 
 inline PatchProvider testPatches() {
-  return [](const soil::SoilBedSettings& soil, double depth, double patch_size) {
-    static auto logger =
-        std::make_shared<spdlog::logger>("test", std::make_shared<spdlog::sinks::null_sink_st>());
-    return settledSoilPatch(soil, depth, patch_size, testCacheFolder(), 2, *logger);
-  };
+  static const PatchProvider patches = cachedSoilPatches(testCacheFolder(), 2, nullptr);
+  return patches;
 }
 
 // A strip run of the built-in bench with `overrides` on one thread (runs that never reach the

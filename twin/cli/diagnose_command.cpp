@@ -124,10 +124,7 @@ int runDiagnose(const DiagnoseOptions& options, CommandContext& context) {
     context.logger->warn("{}: {}", options.measured, warning.message);
   }
 
-  const PatchProvider dem_patches = [&context](const soil::SoilBedSettings& soil, double depth,
-                                               double patch_size) {
-    return settledSoilPatch(soil, depth, patch_size, defaultCacheFolder(), 1, *context.logger);
-  };
+  const PatchProvider dem_patches = cachedSoilPatches(defaultCacheFolder(), 1, context.logger);
   const auto problemAt = [&](const std::string& fidelity,
                              const std::vector<std::string>& extra_overrides) {
     diagnose::ProblemSettings problem_settings;

@@ -10,9 +10,7 @@ namespace seedtwin::cli {
 PatchProvider cachedPatches(const RunOptions& options, CommandContext& context) {
   const std::filesystem::path cache =
       options.cache.empty() ? defaultCacheFolder() : std::filesystem::path(options.cache);
-  return [cache, &context](const soil::SoilBedSettings& soil, double depth, double patch_size) {
-    return settledSoilPatch(soil, depth, patch_size, cache, context.threads, *context.logger);
-  };
+  return cachedSoilPatches(cache, context.threads, context.logger);
 }
 
 TwinProgress twinProgress(const CommandContext& context, std::uint64_t seed) {

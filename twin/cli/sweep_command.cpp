@@ -10,9 +10,7 @@
 
 #include <fmt/format.h>
 #include <iostream>
-#include <map>
 #include <memory>
-#include <mutex>
 
 namespace seedtwin::cli {
 
@@ -28,24 +26,6 @@ struct SweepCommandOptions {
   std::string out = "seedtwin-sweep";
   std::string cache;
 };
-
-// One settled patch per distinct soil configuration, built once and shared by the runs.
-PatchProvider sharedPatches(const std::filesystem::path& cache, spdlog::logger& logger) {
-  auto mutex = std::make_shared<std::mutex>();
-  auto patches = std::make_shared<std::map<std::string, machines::SoilPatch>>();
-  return [=, &logger](const soil::SoilBedSettings& soil, double depth, double patch_size) {
-    const std::lock_guard lock(*mutex);
-    const std::string key =
-        fmt::format("{:.17g}/{:.17g}/{:.17g}/{:.17g}/{:.17g}/{:.17g}", soil.particle_diameter,
-                    soil.clump_fraction, soil.material.shear_modulus, soil.soil_soil.restitution,
-                    depth, patch_size);
-    auto found = patches->find(key);
-    if (found == patches->end())
-      found =
-          patches->emplace(key, settledSoilPatch(soil, depth, patch_size, cache, 2, logger)).first;
-    return found->second;
-  };
-}
 
 // Dimensions in a fixed order: the grid file's runs, the zipped axes, then each --grid axis
 // (the last varying fastest).
@@ -87,7 +67,7 @@ int runSweepCommand(const SweepCommandOptions& options, CommandContext& context)
   sweep_options.overrides = options.layout.overrides;
   sweep_options.out = options.out;
   sweep_options.jobs = context.threads;
-  sweep_options.patches = sharedPatches(cache, *context.logger);
+  sweep_options.patches = cachedSoilPatches(cache, 2, context.logger);
   sweep_options.on_run_done = [&context](const sweep::SweepRow& row, int done, int total) {
     std::string point;
     for (const auto& [key, value] : row.run.point)
