@@ -13,7 +13,7 @@ namespace seedtwin {
 
 struct ProgressSnapshot {
   double simulated_time = 0.0; // s
-  double end_time = 0.0;       // s, the run's time limit
+  double end_time = 0.0;       // s, when the run is expected to end (at most its time limit)
   std::int64_t steps = 0;
   std::int64_t active_particles = 0;
 };

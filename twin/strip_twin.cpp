@@ -54,12 +54,21 @@ bool isBulletBody(SeedPhase phase) {
   return phase == SeedPhase::Cell || phase == SeedPhase::Flight || phase == SeedPhase::Soil;
 }
 
+// Time for a ballistic seed from this release to fall `drop` below its release point, s.
+double fallTime(const machines::SeedRelease& release, double drop, double gravity) {
+  const double vz = release.velocity.z();
+  return (vz + std::sqrt(vz * vz + 2.0 * gravity * drop)) / gravity;
+}
+
 // Where a ballistic seed from this release first reaches the surface z = 0 (flat tray).
 Vector2d ballisticLanding(const machines::SeedRelease& release, double drop, double gravity) {
-  const double vz = release.velocity.z();
-  const double fall_time = (vz + std::sqrt(vz * vz + 2.0 * gravity * drop)) / gravity;
-  return release.position.head<2>() + release.velocity.head<2>() * fall_time;
+  return release.position.head<2>() + release.velocity.head<2>() * fallTime(release, drop, gravity);
 }
+
+// About how long a seed takes from its landing to the end of the rest criterion on the DEM
+// soil (README, twin cost: 0.27 s for SN42 at 0.5 m/s), s. Only the progress line's ETA uses
+// it.
+constexpr double kSettleAllowance = 0.3;
 
 class StripTwin {
 public:
@@ -75,6 +84,7 @@ public:
         world_(machines::RigidWorldSettings{.gravity = gravity_}) {
     applySeedSoilEffects();
     trackSeeds(plan);
+    expected_end_ = expectedEnd();
     buildSurfaces(patch_provider);
     if (layout.wheel.mode == machines::WheelMode::Geometric)
       buildCellWheels();
@@ -91,7 +101,9 @@ public:
       context.time += context.dt;
       ++context.step;
       if (options_.progress && context.step % 2000 == 0)
-        options_.progress(context.time, layout_.run.time_limit, context.step, activeParticles());
+        options_.progress(context.time,
+                          context.time < expected_end_ ? expected_end_ : layout_.run.time_limit,
+                          context.step, activeParticles());
     }
     StripRunResult result;
     for (TrackedSeed& seed : seeds_) {
@@ -123,6 +135,20 @@ private:
   }
 
   // --- set-up ------------------------------------------------------------------------------
+
+  // When the run is expected to end, s: the last planned landing plus kSettleAllowance, at
+  // most the time limit. The run itself ends when every seed rests, so the progress line
+  // counts down to this rather than to the limit (which put the ETA of the default run at
+  // 9 000 s for a run of about 800). A seed still moving past it sends the line back to the limit.
+  double expectedEnd() const {
+    double last_landing = 0.0;
+    for (const TrackedSeed& seed : seeds_)
+      last_landing = std::max(last_landing,
+                              seed.release.time + fallTime(seed.release,
+                                                           std::max(seed.release.position.z(), 0.0),
+                                                           -gravity_.z()));
+    return std::min(last_landing + kSettleAllowance, layout_.run.time_limit);
+  }
 
   void applySeedSoilEffects() {
     const machines::EffectsSettings& effects = layout_.effects;
@@ -604,6 +630,7 @@ private:
   std::optional<CellWheelRide> cell_wheel_ride_;      // wheel.mode: geometric
   double pull_off_force_ = 0.0;                       // N, rigid soil's adhesion
   double dem_step_ = 0.0;
+  double expected_end_ = 0.0; // s, see expectedEnd()
   double current_time_ = 0.0;
   std::size_t last_active_ = 0;
   long long next_snapshot_ = 0; // the next snapshot is due at this multiple of the interval

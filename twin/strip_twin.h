@@ -108,7 +108,9 @@ using SnapshotSink = std::function<void(const TwinSnapshot&)>;
 struct TwinRunOptions {
   int threads = 1;
   std::uint64_t seed = 1;
-  // Called now and then with (simulated time, time limit, steps, active particles).
+  // Called now and then with (simulated time, expected end time, steps, active particles);
+  // the strip twin expects its end at the last landing plus a settling allowance, at most the
+  // time limit.
   std::function<void(double, double, long long, std::size_t)> progress;
 };
 

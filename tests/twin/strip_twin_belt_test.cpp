@@ -50,6 +50,30 @@ TEST(StripTwinOnBareBelt, SameSeedSameBitsOtherSeedOtherStrip) {
   EXPECT_NE(first.seeds[0].final_position, other.seeds[0].final_position);
 }
 
+// The progress line counts down to the run's expected end (the last landing plus a settling
+// allowance), not to its 10 s time limit: on the bare belt every seed rests before it.
+TEST(StripTwinOnBareBelt, ProgressCountsDownToTheExpectedEndNotTheTimeLimit) {
+  const StripExperiment experiment = testing::benchExperiment({"belt.surface=bare_belt"});
+  const Layout& layout = experiment.layout.bound.settings;
+  std::vector<double> ends;
+  const StripRunResult result = runStripTwin(
+      layout, experiment.species(), {},
+      {.threads = 1, .seed = 3, .progress = [&](double, double end, long long, std::size_t) {
+         ends.push_back(end);
+       }});
+  ASSERT_FALSE(ends.empty());
+  double last_release = 0.0;
+  for (const SeedOutcome& seed : result.seeds)
+    last_release = std::max(last_release, seed.release_time);
+  for (const double end : ends) {
+    EXPECT_EQ(end, ends.front());
+    EXPECT_GT(end, last_release);
+    EXPECT_LT(end, last_release + 1.0);
+  }
+  EXPECT_LT(ends.front(), layout.run.time_limit);
+  EXPECT_LE(result.statistics.simulated_time, ends.front());
+}
+
 TEST(StripTwinEffects, LateralReleaseVelocitySpreadsTheStripSideways) {
   const StripSummary plain = bareBeltStrip({});
   const StripSummary spread = bareBeltStrip({"effects.lateral_release_velocity.sd_mps=0.05"});
