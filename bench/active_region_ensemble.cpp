@@ -10,8 +10,10 @@
 // Throw k: SN42 released 150 mm above the tray with 0.3 m/s along travel (the long test
 // StripTwin.ActiveRegionGivesTheRestPositionOfAFullyDynamicBed), landing flat, its release
 // point shifted by (0.37 k, 0.23 k) mm so that each throw meets another arrangement of grains;
-// the same k lands on the same grains in every arm. Arm `active`: the default active region
-// (1.5 seed diameters); arm `full`: every grain of the 2 x 2-tile window integrated; arm
+// the same k lands on the same grains in every arm. Arm `active`: the layout's default active
+// region (2 seed diameters since 19 Dec 2026; the rows of
+// bench/results/active_region_ensemble_2026-12-18.csv were made at the earlier 1.5, which is
+// `--arm wide --radius 1.5` now); arm `full`: every grain of the 2 x 2-tile window integrated; arm
 // `wide`: an active region of --radius seed diameters. One thread per run; run the arms as
 // separate processes. One CSV row per throw, written when it ends.
 
@@ -60,9 +62,9 @@ int main(int argc, char** argv) {
   int throws = 16;
   int first = 0;
   std::string out;
-  // 2 seed diameters by default: at 3 the region already covers the whole 2 x 2-tile window
-  // (4 612 grains, as in the arm `full`).
-  double wide_radius = 2.0;
+  // 1.5 seed diameters by default (the default before 19 Dec 2026): at 3 the region already
+  // covers the whole 2 x 2-tile window (4 612 grains, as in the arm `full`).
+  double wide_radius = 1.5;
   app.add_option("--arm", arm, "active, full or wide")
       ->check(CLI::IsMember({"active", "full", "wide"}));
   app.add_option("--radius", wide_radius, "active radius of the arm `wide`, seed diameters")

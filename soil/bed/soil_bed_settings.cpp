@@ -27,8 +27,8 @@ void SoilBedSettings::validate() const {
           rayleigh_fraction, "in (0, 1]");
   require(time_step >= 0.0, "time_step_s", time_step, ">= 0");
   require(verlet_skin > 0.0, "verlet_skin (m)", verlet_skin, "> 0");
-  require(active_radius_seed_diameters > 0.0, "active_radius_seed_diameters",
-          active_radius_seed_diameters, "> 0");
+  require(active_radius_seed_diameters >= 0.0, "active_radius_seed_diameters",
+          active_radius_seed_diameters, ">= 0 (0 integrates the whole window)");
   require(settle_kinetic_energy > 0.0, "settle_kinetic_energy_j", settle_kinetic_energy, "> 0");
   require(max_overlap_fraction > 0.0 && max_overlap_fraction <= 1.0, "max_overlap_fraction",
           max_overlap_fraction, "in (0, 1]");

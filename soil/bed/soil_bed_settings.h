@@ -29,12 +29,15 @@ struct SoilBedSettings {
   double time_step = 0.0;         // s, 0 = derive from rayleigh_fraction
   double verlet_skin = 0.2e-3;    // m, neighbour-list skin
   // Only soil within this many seed diameters of a seed's surface is integrated; the next
-  // shell is held fixed as a boundary (issue: "cost grows with seeds, not with tray area").
-  // Measured on one SN42 strip seed at 0.57 m/s: 0.5 diameters (174 active grains) let it roll
-  // 82.7 mm, 1.5 diameters (2224 grains, 4x the cost) 16.7 mm, because a thin active layer
-  // over a fixed shell cannot form the crater that stops the seed. The fully dynamic
-  // comparison is tests/twin/strip_twin_long_test.cpp.
-  double active_radius_seed_diameters = 1.5; // 1
+  // shell is held fixed as a boundary (issue: "cost grows with seeds, not with tray area");
+  // 0 integrates the whole window. Measured on one SN42 strip seed at 0.57 m/s: 0.5 diameters
+  // (174 active grains) let it roll 82.7 mm, 1.5 diameters (2224 grains, 4x the cost)
+  // 16.7 mm, because a thin active layer over a fixed shell cannot form the crater that stops
+  // the seed. Over 16 paired throws (docs/soil.md, "Active window") 1.5 diameters still rolls
+  // 31 % further than a fully dynamic window and rests 1.9 mm further along travel; at 2
+  // diameters (about 80 % of a 2 x 2-tile window's grains) no bias is found: +3 % +- 13 %,
+  // rest point within 0.05 mm. Hence 2, at 1.7x the cost of 1.5.
+  double active_radius_seed_diameters = 2.0; // 1
   double settle_kinetic_energy = 1.0e-12;    // J per particle, bed counts as settled below it
   // Health check: an overlap above this fraction of the smaller radius stops the run (too
   // large a step or overlapping initial particles). EEPA soil under a seed impact stays

@@ -17,7 +17,9 @@ std::string rejection(const SoilBedSettings& settings) {
   return "";
 }
 
-TEST(SoilBedSettings, DefaultsAreValid) { EXPECT_EQ(rejection(SoilBedSettings{}), ""); }
+TEST(SoilBedSettings, DefaultsAreValid) {
+  EXPECT_EQ(rejection(SoilBedSettings{}), "");
+}
 
 TEST(SoilBedSettings, OutOfRangeValuesNameTheKeyAndTheRange) {
   SoilBedSettings settings;
@@ -30,6 +32,17 @@ TEST(SoilBedSettings, OutOfRangeValuesNameTheKeyAndTheRange) {
   settings = SoilBedSettings{};
   settings.soil_soil.plasticity_ratio = 1.0; // the contact law's own check
   EXPECT_NE(rejection(settings), "");
+}
+
+// 0 switches the active region off (the whole window is integrated), as the layout key's
+// documentation says; only a negative radius is an error.
+TEST(SoilBedSettings, ActiveRadiusZeroIntegratesEverythingNegativeIsRejected) {
+  SoilBedSettings settings;
+  settings.active_radius_seed_diameters = 0.0;
+  EXPECT_EQ(rejection(settings), "");
+  settings.active_radius_seed_diameters = -1.0;
+  EXPECT_NE(rejection(settings).find("active_radius_seed_diameters = -1"), std::string::npos);
+  EXPECT_NE(rejection(settings).find(">= 0"), std::string::npos);
 }
 
 } // namespace
