@@ -45,7 +45,8 @@ struct TrackedSeed {
   Vector3d soil_torque = Vector3d::Zero();
   double impact_height = 0.0; // m, centre of mass at first touch
   std::optional<double> slow_since;
-  CellRide cell_ride; // geometric wheel (twin/cell_wheel_ride.h)
+  CellRide cell_ride;           // geometric wheel (twin/cell_wheel_ride.h)
+  double planned_landing = 0.0; // s, ballistic from the planned release (progress ETA)
 };
 
 // A seed Bullet moves: riding in a cell, in flight or on the soil (not yet released, nor
@@ -84,7 +85,6 @@ public:
         world_(machines::RigidWorldSettings{.gravity = gravity_}) {
     applySeedSoilEffects();
     trackSeeds(plan);
-    expected_end_ = expectedEnd();
     buildSurfaces(patch_provider);
     if (layout.wheel.mode == machines::WheelMode::Geometric)
       buildCellWheels();
@@ -101,9 +101,7 @@ public:
       context.time += context.dt;
       ++context.step;
       if (options_.progress && context.step % 2000 == 0)
-        options_.progress(context.time,
-                          context.time < expected_end_ ? expected_end_ : layout_.run.time_limit,
-                          context.step, activeParticles());
+        options_.progress(context.time, expectedEnd(context.time), context.step, activeParticles());
     }
     StripRunResult result;
     for (TrackedSeed& seed : seeds_) {
@@ -136,18 +134,22 @@ private:
 
   // --- set-up ------------------------------------------------------------------------------
 
-  // When the run is expected to end, s: the last planned landing plus kSettleAllowance, at
-  // most the time limit. The run itself ends when every seed rests, so the progress line
-  // counts down to this rather than to the limit (which put the ETA of the default run at
-  // 9 000 s for a run of about 800). A seed still moving past it sends the line back to the limit.
-  double expectedEnd() const {
-    double last_landing = 0.0;
-    for (const TrackedSeed& seed : seeds_)
-      last_landing = std::max(last_landing,
-                              seed.release.time + fallTime(seed.release,
-                                                           std::max(seed.release.position.z(), 0.0),
-                                                           -gravity_.z()));
-    return std::min(last_landing + kSettleAllowance, layout_.run.time_limit);
+  // When the run is expected to end, s, at most the time limit: the latest over the seeds not
+  // yet at rest of their impact (or, before it, their planned ballistic landing) plus
+  // kSettleAllowance. A seed moving longer than that is due no earlier than one rest duration
+  // from now. The run itself ends when every seed rests, so the progress line counts down to
+  // this rather than to the limit (which put the ETA of the default run at 9 000 s for a run
+  // of about 800).
+  double expectedEnd(double now) const {
+    double end = 0.0;
+    for (const TrackedSeed& seed : seeds_) {
+      if (seed.phase == SeedPhase::Rest)
+        continue;
+      const double landing =
+          seed.outcome.impacted ? seed.outcome.impact_time : seed.planned_landing;
+      end = std::max({end, landing + kSettleAllowance, now + layout_.run.rest_duration});
+    }
+    return std::min(end, layout_.run.time_limit);
   }
 
   void applySeedSoilEffects() {
@@ -168,6 +170,9 @@ private:
       seed.body = makeSeedBody(mean_model, plan[i].scale, species_.variety.density);
       seed.release_orientation = plan[i].orientation;
       seed.outcome.seed_id = static_cast<int>(i);
+      seed.planned_landing =
+          seed.release.time +
+          fallTime(seed.release, std::max(seed.release.position.z(), 0.0), -gravity_.z());
       seed.outcome.row = plan[i].release.row;
       seed.outcome.release_time = plan[i].release.time;
       seed.outcome.release_position = plan[i].release.position;
@@ -630,7 +635,6 @@ private:
   std::optional<CellWheelRide> cell_wheel_ride_;      // wheel.mode: geometric
   double pull_off_force_ = 0.0;                       // N, rigid soil's adhesion
   double dem_step_ = 0.0;
-  double expected_end_ = 0.0; // s, see expectedEnd()
   double current_time_ = 0.0;
   std::size_t last_active_ = 0;
   long long next_snapshot_ = 0; // the next snapshot is due at this multiple of the interval

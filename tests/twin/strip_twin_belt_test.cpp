@@ -51,26 +51,29 @@ TEST(StripTwinOnBareBelt, SameSeedSameBitsOtherSeedOtherStrip) {
 }
 
 // The progress line counts down to the run's expected end (the last landing plus a settling
-// allowance), not to its 10 s time limit: on the bare belt every seed rests before it.
+// allowance, always ahead of the present), not to its 10 s time limit: on the bare belt every
+// seed rests before the first estimate.
 TEST(StripTwinOnBareBelt, ProgressCountsDownToTheExpectedEndNotTheTimeLimit) {
   const StripExperiment experiment = testing::benchExperiment({"belt.surface=bare_belt"});
   const Layout& layout = experiment.layout.bound.settings;
+  std::vector<double> times;
   std::vector<double> ends;
   const StripRunResult result = runStripTwin(
       layout, experiment.species(), {},
-      {.threads = 1, .seed = 3, .progress = [&](double, double end, long long, std::size_t) {
+      {.threads = 1, .seed = 3, .progress = [&](double time, double end, long long, std::size_t) {
+         times.push_back(time);
          ends.push_back(end);
        }});
   ASSERT_FALSE(ends.empty());
   double last_release = 0.0;
   for (const SeedOutcome& seed : result.seeds)
     last_release = std::max(last_release, seed.release_time);
-  for (const double end : ends) {
-    EXPECT_EQ(end, ends.front());
-    EXPECT_GT(end, last_release);
-    EXPECT_LT(end, last_release + 1.0);
+  for (size_t i = 0; i < ends.size(); ++i) {
+    EXPECT_GT(ends[i], times[i]);
+    EXPECT_LT(ends[i], layout.run.time_limit);
   }
-  EXPECT_LT(ends.front(), layout.run.time_limit);
+  EXPECT_GT(ends.front(), last_release);
+  EXPECT_LT(ends.front(), last_release + 1.0);
   EXPECT_LE(result.statistics.simulated_time, ends.front());
 }
 
