@@ -6,6 +6,7 @@ add_library(seedtwin_machines STATIC
   loading_box.cpp
   cell_wheel.cpp
   metering_wheel.cpp
+  guard_edge_roll.cpp
   rigid_world.cpp
   soil_tray.cpp
   throwing_rig.cpp

@@ -1,5 +1,8 @@
 #include "machines/metering_wheel.h"
 
+#include "machines/guard_edge_roll.h"
+
+#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 
@@ -57,6 +60,29 @@ std::vector<SeedRelease> planReleases(const MeteringWheelSettings& wheel, const 
     }
   }
   return releases;
+}
+
+void rollOverGuardEdge(SeedRelease& release, const MeteringWheelSettings& wheel,
+                       const WheelTrack& track, double seed_radius, double gravity) {
+  const double sense = releaseSense(wheel);
+  const double angle = wheel.release_angle;
+  // The cell's direction of motion and the guard's normal towards the wheel centre.
+  const Eigen::Vector3d tangent(sense * std::cos(angle), 0.0, sense * std::sin(angle));
+  const Eigen::Vector3d normal(-sense * std::sin(angle), 0.0, std::cos(angle));
+  const double cell_speed = wheel.speed * wheel.radius;
+  const EdgeRollOff roll = rollOffEdge(cell_speed, seed_radius, gravity * std::cos(angle));
+  const double theta = roll.departure_angle;
+  const Eigen::Vector3d guard_velocity = release.velocity - cell_speed * tangent;
+  const Eigen::Vector3d wheel_spin(0.0, -sense * wheel.speed, 0.0);
+  const double departure_time = release.time + roll.time;
+  release.position +=
+      seed_radius * std::sin(theta) * tangent - seed_radius * (1.0 - std::cos(theta)) * normal +
+      Eigen::Vector3d(track.centreX(departure_time) - track.centreX(release.time), 0.0, 0.0);
+  release.velocity =
+      guard_velocity + roll.speed * (std::cos(theta) * tangent - std::sin(theta) * normal);
+  // Rolling over the edge: the seed's point on the edge is at rest relative to the guard.
+  release.angular_velocity += (roll.speed / seed_radius) * normal.cross(tangent) - wheel_spin;
+  release.time = departure_time;
 }
 
 } // namespace seedtwin::machines

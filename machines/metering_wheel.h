@@ -56,4 +56,14 @@ std::vector<SeedRelease> planReleases(const MeteringWheelSettings& wheel, const 
                                       const EffectsSettings& effects, double start, double end,
                                       std::mt19937_64& random);
 
+// The release of a seed of equivalent radius `seed_radius` that tips over the guard's end
+// instead of leaving with its cell (wheel.kinematic_release: guard_edge_roll;
+// machines/guard_edge_roll.h): `release` (a cell release of planReleases) becomes the
+// departure from the edge, later, lower and further along the cell's path, with the rolled-off
+// velocity relative to the guard (which moves with the wheel centre) and the rolling spin
+// in place of the wheel's. Derived for a guard tangent at the release point; gravity's part
+// normal to the guard is g cos(release angle).
+void rollOverGuardEdge(SeedRelease& release, const MeteringWheelSettings& wheel,
+                       const WheelTrack& track, double seed_radius, double gravity);
+
 } // namespace seedtwin::machines

@@ -12,6 +12,11 @@ enum class WheelMode {
   Geometric  // the wheel is a kinematic Bullet body; release comes out of the contacts
 };
 
+// How the kinematic wheel releases a seed: with its cell's velocity and the wheel's spin at
+// the release point (the definition), or rolled over the guard's end
+// (machines/guard_edge_roll.h), which is how the geometric wheel's seeds leave.
+enum class KinematicRelease { Cell, GuardEdgeRoll };
+
 // Sense of the seed's horizontal release velocity relative to belt travel. The paper's
 // "relative throwing speed" = belt speed + 0.07 m/s means the seed leaves moving against
 // the belt; zero-relative-velocity planters release with it.
@@ -48,6 +53,7 @@ struct GeometricWheelSettings {
 
 struct MeteringWheelSettings {
   WheelMode mode = WheelMode::Kinematic;
+  KinematicRelease kinematic_release = KinematicRelease::Cell;
   // 20 r/min and 0.07 m/s linear speed (paper 5.4) imply a 33.4 mm release radius.
   double radius = 0.0334;                              // m
   double speed = 20.0 * 2.0 * std::numbers::pi / 60.0; // rad/s (20 r/min)

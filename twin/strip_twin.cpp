@@ -680,8 +680,14 @@ std::vector<PlannedSeed> planStripSeeds(const Layout& layout, const SeedSpecies&
   const auto lot =
       seeds::sampleSeedLot(seeds::volumeDistribution(species.variety),
                            layout.seeds.min_volume_fraction, static_cast<int>(kept.size()), random);
+  // The seed's equivalent radius for the guard-edge roll-off: its volume's sphere.
+  const seeds::Variety& variety = species.variety;
+  const double mean_radius = 0.5 * std::cbrt(variety.length * variety.width * variety.thickness);
   std::vector<PlannedSeed> plan;
   for (size_t i = 0; i < kept.size(); ++i) {
+    if (wheel.mode == machines::WheelMode::Kinematic &&
+        wheel.kinematic_release == machines::KinematicRelease::GuardEdgeRoll)
+      machines::rollOverGuardEdge(kept[i], wheel, track, lot[i].scale * mean_radius, 9.81);
     // Seeds leave their cells in no particular orientation.
     plan.push_back({kept[i], lot[i].scale, seeds::uniformRotation(random)});
   }

@@ -3,6 +3,7 @@ add_executable(machines_tests
   cell_wheel_test.cpp
   height_field_test.cpp
   metering_wheel_test.cpp
+  guard_edge_roll_test.cpp
   rigid_world_test.cpp
 )
 target_link_libraries(machines_tests PRIVATE seedtwin::machines GTest::gtest_main seedtwin_warnings)

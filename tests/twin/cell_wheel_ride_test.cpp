@@ -71,11 +71,14 @@ struct ModeComparison {
   bool every_seed_below_and_falling = true;
 };
 
-ModeComparison compareModes(const std::string& belt_speed) {
+ModeComparison compareModes(const std::string& belt_speed,
+                            const std::string& kinematic_release = "cell") {
   // The tray enters late so that the plan (one pass of the tray) holds 14 cells at any speed.
   const std::vector<std::string> overrides{"belt.speed_mps=" + belt_speed, "seeds.max_count=14",
                                            "belt.tray_entry_time_s=1.5"};
-  const WheelRun kinematic = bareBeltRun("kinematic", overrides);
+  std::vector<std::string> kinematic_overrides = overrides;
+  kinematic_overrides.push_back("wheel.kinematic_release=" + kinematic_release);
+  const WheelRun kinematic = bareBeltRun("kinematic", kinematic_overrides);
   const WheelRun geometric = bareBeltRun("geometric", overrides);
   EXPECT_EQ(kinematic.result.seeds.size(), geometric.result.seeds.size());
   ModeComparison comparison;
@@ -124,6 +127,22 @@ ModeComparison compareModes(const std::string& belt_speed) {
              vg.z(), vg.norm(), 100.0 * (vg - vk).norm() / vk.norm(), lag / n, angle / n / kDegree,
              vg.z() - vk.z(), spin_geometric.y() / n, spin_kinematic.y() / n);
   return comparison;
+}
+
+// The difference named above, modelled: a kinematic seed rolled over the guard's end as a
+// sphere over an edge (machines/guard_edge_roll.h) leaves with the geometric wheel's whole
+// mean release vector at both belt speeds, vertical part included: within 2 % (the issue
+// asks 10 %; measured 0.3 % and 0.2 %, where the cell release is 20.5 % and 7.5 % off).
+TEST(GeometricWheel, GuardEdgeRollReleaseMatchesTheWholeVectorAtBothBeltSpeeds) {
+  for (const std::string speed : {"0.5", "1.5"}) {
+    const ModeComparison modes = compareModes(speed, "guard_edge_roll");
+    ASSERT_GE(modes.seeds, 6) << speed;
+    const Vector3d& vk = modes.kinematic_velocity;
+    const Vector3d& vg = modes.geometric_velocity;
+    EXPECT_LT((vg - vk).norm(), 0.02 * vk.norm()) << speed << " m/s";
+    // The cell release leaves horizontally, 0.11 m/s off the geometric vertical.
+    EXPECT_NEAR(vk.z(), vg.z(), 0.02) << speed << " m/s";
+  }
 }
 
 TEST(GeometricWheel, ReleaseSpeedAndHorizontalVelocityMatchTheKinematicWheel) {

@@ -58,6 +58,11 @@ void describeMachineKeys(SectionBuilder<Layout, Layout>& root) {
               {{"kinematic", WheelMode::Kinematic}, {"geometric", WheelMode::Geometric}},
               "kinematic: seeds spawn at the release point; geometric: seeds ride in Bullet "
               "cell pockets.")
+      .choice("kinematic_release", &MeteringWheelSettings::kinematic_release,
+              {{"cell", machines::KinematicRelease::Cell},
+               {"guard_edge_roll", machines::KinematicRelease::GuardEdgeRoll}},
+              "kinematic mode: leave with the cell's velocity, or rolled over the guard's end "
+              "as the geometric wheel's seeds do (docs/wheel.md).")
       .number("radius_mm", &MeteringWheelSettings::radius, units::millimetre, greaterThan(0),
               "Release radius; 33.4 mm gives the paper's 0.07 m/s at 20 r/min.")
       .number("speed_rpm", &MeteringWheelSettings::speed, units::rev_per_minute, greaterThan(0),
