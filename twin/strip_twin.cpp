@@ -134,24 +134,6 @@ private:
 
   // --- set-up ------------------------------------------------------------------------------
 
-  // When the run is expected to end, s, at most the time limit: the latest over the seeds not
-  // yet at rest of their impact (or, before it, their planned ballistic landing) plus
-  // kSettleAllowance. A seed moving longer than that is due no earlier than one rest duration
-  // from now. The run itself ends when every seed rests, so the progress line counts down to
-  // this rather than to the limit (which put the ETA of the default run at 9 000 s for a run
-  // of about 800).
-  double expectedEnd(double now) const {
-    double end = 0.0;
-    for (const TrackedSeed& seed : seeds_) {
-      if (seed.phase == SeedPhase::Rest)
-        continue;
-      const double landing =
-          seed.outcome.impacted ? seed.outcome.impact_time : seed.planned_landing;
-      end = std::max({end, landing + kSettleAllowance, now + layout_.run.rest_duration});
-    }
-    return std::min(end, layout_.run.time_limit);
-  }
-
   void applySeedSoilEffects() {
     const machines::EffectsSettings& effects = layout_.effects;
     if (effects.soil_cohesion.enabled)
@@ -614,6 +596,24 @@ private:
       return true;
     return std::all_of(seeds_.begin(), seeds_.end(),
                        [](const TrackedSeed& seed) { return seed.phase == SeedPhase::Rest; });
+  }
+
+  // When the run is expected to end, s, at most the time limit: the latest over the seeds not
+  // yet at rest of their impact (or, before it, their planned ballistic landing) plus
+  // kSettleAllowance. A seed moving longer than that is due no earlier than one rest duration
+  // from now. The run itself ends when every seed rests, so the progress line counts down to
+  // this rather than to the limit (which put the ETA of the default run at 9 000 s for a run
+  // of about 800).
+  double expectedEnd(double now) const {
+    double end = 0.0;
+    for (const TrackedSeed& seed : seeds_) {
+      if (seed.phase == SeedPhase::Rest)
+        continue;
+      const double landing =
+          seed.outcome.impacted ? seed.outcome.impact_time : seed.planned_landing;
+      end = std::max({end, landing + kSettleAllowance, now + layout_.run.rest_duration});
+    }
+    return std::min(end, layout_.run.time_limit);
   }
 
   std::size_t activeParticles() const {
