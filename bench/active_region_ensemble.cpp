@@ -5,7 +5,7 @@
 // distributions of roll and rest offset over throws that land on different grains.
 //
 //   active_region_ensemble --arm active|full|wide --throws N [--first K] [--out FILE.csv]
-//                          [--radius D]
+//                          [--radius D] [--set KEY=VALUE ...] [--label NAME]
 //
 // Throw k: SN42 released 150 mm above the tray with 0.3 m/s along travel (the long test
 // StripTwin.ActiveRegionGivesTheRestPositionOfAFullyDynamicBed), landing flat, its release
@@ -33,13 +33,15 @@ namespace {
 
 using namespace seedtwin;
 
-StripRunResult throwOnce(const std::string& arm, double wide_radius, int throw_index) {
+StripRunResult throwOnce(const std::string& arm, double wide_radius,
+                         const std::vector<std::string>& extra_overrides, int throw_index) {
   std::vector<std::string> overrides{"run.time_limit_s=1.5", "tray.window_tiles=2"};
   if (arm == "full") {
     overrides.emplace_back("soil.active_radius_seed_diameters=100");
   } else if (arm == "wide") {
     overrides.emplace_back("soil.active_radius_seed_diameters=" + std::to_string(wide_radius));
   }
+  overrides.insert(overrides.end(), extra_overrides.begin(), extra_overrides.end());
   const StripExperiment experiment = loadStripExperiment("", overrides);
   std::mt19937_64 random(5);
   PlannedSeed seed;
@@ -69,6 +71,12 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"active", "full", "wide"}));
   app.add_option("--radius", wide_radius, "active radius of the arm `wide`, seed diameters")
       ->check(CLI::PositiveNumber);
+  std::vector<std::string> extra_overrides;
+  std::string label;
+  app.add_option("--set", extra_overrides,
+                 "KEY=VALUE layout override on top of the arm's (repeatable), e.g. "
+                 "effects.seed_shape.model=sphere");
+  app.add_option("--label", label, "the CSV's arm column (default: the arm)");
   app.add_option("--throws", throws, "number of throws")->check(CLI::PositiveNumber);
   app.add_option("--first", first, "index of the first throw")->check(CLI::NonNegativeNumber);
   app.add_option("--out", out, "CSV file (default: standard output)");
@@ -83,10 +91,11 @@ int main(int argc, char** argv) {
                      "bounce_mm,active_particles_max,wall_s\n");
   std::fflush(file);
   for (int k = first; k < first + throws; ++k) {
-    const StripRunResult result = throwOnce(arm, wide_radius, k);
+    const StripRunResult result = throwOnce(arm, wide_radius, extra_overrides, k);
     const SeedOutcome& seed = result.seeds.at(0);
-    std::fprintf(file, "%s,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%zu,%.1f\n", arm.c_str(), k,
-                 seed.settled ? 1 : 0, seed.impact_point.x() * 1e3, seed.impact_point.y() * 1e3,
+    std::fprintf(file, "%s,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%zu,%.1f\n",
+                 label.empty() ? arm.c_str() : label.c_str(), k, seed.settled ? 1 : 0,
+                 seed.impact_point.x() * 1e3, seed.impact_point.y() * 1e3,
                  (seed.final_position.x() - seed.impact_point.x()) * 1e3,
                  (seed.final_position.y() - seed.impact_point.y()) * 1e3, seed.roll * 1e3,
                  seed.bounce * 1e3, result.statistics.active_particles_max,
