@@ -97,7 +97,8 @@ if(SEEDTWIN_BUILD_SLOW_TESTS)
   # stop, against the paper's 43 mm). The settled soil patch they share is built once, by a
   # setup test.
   add_executable(twin_physics_tests strip_twin_test.cpp)
-  add_executable(twin_physics_long_tests strip_twin_long_test.cpp throwing_physics_test.cpp)
+  add_executable(twin_physics_long_tests strip_twin_long_test.cpp strip_width_trend_test.cpp
+                                         throwing_physics_test.cpp)
   foreach(physics_test twin_physics_tests twin_physics_long_tests)
     target_link_libraries(${physics_test} PRIVATE seedtwin::twin GTest::gtest_main seedtwin_warnings)
     target_compile_definitions(${physics_test} PRIVATE SEEDTWIN_BINARY_DIR="${PROJECT_BINARY_DIR}")
