@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 namespace seedtwin::machines {
 
@@ -66,6 +67,11 @@ void rollOverGuardEdge(SeedRelease& release, const MeteringWheelSettings& wheel,
                        const WheelTrack& track, double seed_radius, double gravity) {
   const double sense = releaseSense(wheel);
   const double angle = wheel.release_angle;
+  if (!(std::cos(angle) > 0.0))
+    throw std::invalid_argument(
+        "wheel.kinematic_release: guard_edge_roll needs the release point in the wheel's lower "
+        "half, where the seed lies on the guard: set |wheel.release_angle_deg| below 90, or "
+        "wheel.kinematic_release: cell");
   // The cell's direction of motion and the guard's normal towards the wheel centre.
   const Eigen::Vector3d tangent(sense * std::cos(angle), 0.0, sense * std::sin(angle));
   const Eigen::Vector3d normal(-sense * std::sin(angle), 0.0, std::cos(angle));

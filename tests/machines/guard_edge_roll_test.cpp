@@ -10,6 +10,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <gtest/gtest.h>
+#include <stdexcept>
+#include <string>
 
 namespace seedtwin::machines {
 namespace {
@@ -109,6 +111,15 @@ TEST(GuardEdgeRoll, ACellReleaseBecomesARollingDepartureBelowAndAhead) {
     const Eigen::Vector3d contact =
         relative + release.angular_velocity.cross(-kRadius * edge_to_centre);
     EXPECT_LT(contact.norm(), 1e-15);
+  }
+  // Above the wheel's axis the seed does not lie on the guard: refused, naming the keys.
+  wheel.release_angle = 2.0;
+  SeedRelease high;
+  try {
+    rollOverGuardEdge(high, wheel, track, kRadius, kGravity);
+    ADD_FAILURE() << "a release angle of 2 rad was accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("wheel.release_angle_deg"), std::string::npos);
   }
 }
 
