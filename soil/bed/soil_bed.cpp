@@ -25,6 +25,8 @@ constexpr std::uint32_t kNoSlot = std::numeric_limits<std::uint32_t>::max();
 // Above this many spheres the pair loop prefetches its partners' data: the per-pair and
 // per-sphere arrays of 100 000 spheres (some 30 MB) no longer fit the cache.
 constexpr std::size_t kPrefetchAboveSpheres = 100000;
+// Listed pairs per batch of the force loop: the batch's arrays stay in the L1/L2 cache.
+constexpr std::size_t kBatchPairs = 512;
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point start) {
@@ -515,28 +517,12 @@ void SoilBed::Impl::rebuild() {
   const std::size_t sphere_count = spheres.size();
   const std::size_t pair_count = list.pairCount();
 
-  // Reverse index: for each sphere, the pairs that list it as partner, ascending.
-  reverse_offsets.assign(sphere_count + 1, 0);
-  for (std::uint32_t partner : list.partners) {
-    ++reverse_offsets[partner + 1];
-  }
-  for (std::size_t sphere = 0; sphere < sphere_count; ++sphere) {
-    reverse_offsets[sphere + 1] += reverse_offsets[sphere];
-  }
-  reverse_slot.resize(pair_count);
-  {
-    std::vector<std::uint32_t> fill(reverse_offsets.begin(), reverse_offsets.end() - 1);
-    for (std::size_t i = 0; i < sphere_count; ++i) {
-      for (std::uint32_t pair = list.offsets[i]; pair < list.offsets[i + 1]; ++pair) {
-        reverse_slot[pair] = fill[list.partners[pair]]++;
-      }
-    }
-  }
+  assignPairBlocks();
 
   // Contact histories survive the rebuild by the stable ids of their spheres.
   pair_history.assign(pair_count);
   pair_touching.assign(pair_count, 0);
-  reverse_reaction.assign(pair_count, PairReaction{});
+  pair_force.assign(pair_count, Vec3::Zero());
   std::vector<std::uint8_t> used_listed(listed_pairs.size(), 0);
   std::vector<std::uint8_t> used_dormant(dormant_pairs.size(), 0);
   for (std::size_t i = 0; i < sphere_count; ++i) {
@@ -607,6 +593,51 @@ void SoilBed::Impl::rebuild() {
   rebuild_needed = false;
   ++timings.rebuilds;
   timings.neighbour_search += secondsSince(start);
+}
+
+// The pair blocks of the in-play spheres and the spill slots of the pairs that cross from one
+// block into a later one (soil_bed_impl.h). A block is long enough that most partners of its
+// spheres lie in it (the spheres are sorted along a Morton curve), short enough that its sums
+// stay in the cache, and there are enough blocks to share among threads.
+void SoilBed::Impl::assignPairBlocks() {
+  constexpr std::size_t kMinBlocks = 16;
+  constexpr std::size_t kShortestBlock = 256; // spheres
+  constexpr std::size_t kLongestBlock = 4096; // spheres (4096 x 48 bytes of sums)
+  const std::size_t in_play_count = in_play_spheres.size();
+  const std::size_t block_length =
+      std::clamp(in_play_count / kMinBlocks, kShortestBlock, kLongestBlock);
+  block_start.clear();
+  for (std::size_t k = 0; k < in_play_count; k += block_length) {
+    block_start.push_back(static_cast<std::uint32_t>(k));
+  }
+  block_start.push_back(static_cast<std::uint32_t>(in_play_count));
+
+  const std::size_t sphere_count = spheres.size();
+  spill_slot.assign(list.pairCount(), kNoSpill);
+  spill_offsets.assign(sphere_count + 1, 0);
+  const auto forEachCrossingPair = [&](auto&& visit) {
+    for (std::size_t block = 0; block + 1 < block_start.size(); ++block) {
+      const std::uint32_t last_sphere = in_play_spheres[block_start[block + 1] - 1];
+      for (std::uint32_t k = block_start[block]; k < block_start[block + 1]; ++k) {
+        const std::uint32_t i = in_play_spheres[k];
+        for (std::uint32_t pair = list.offsets[i]; pair < list.offsets[i + 1]; ++pair) {
+          if (list.partners[pair] > last_sphere) {
+            visit(pair, list.partners[pair]);
+          }
+        }
+      }
+    }
+  };
+  forEachCrossingPair([&](std::uint32_t, std::uint32_t partner) { ++spill_offsets[partner + 1]; });
+  for (std::size_t sphere = 0; sphere < sphere_count; ++sphere) {
+    spill_offsets[sphere + 1] += spill_offsets[sphere];
+  }
+  std::vector<std::uint32_t> fill(spill_offsets.begin(), spill_offsets.end() - 1);
+  forEachCrossingPair(
+      [&](std::uint32_t pair, std::uint32_t partner) { spill_slot[pair] = fill[partner]++; });
+  spill_reaction.assign(spill_offsets.back(), PairReaction{});
+  partner_force.assign(sphere_count, Vec3::Zero());
+  partner_torque.assign(sphere_count, Vec3::Zero());
 }
 
 // ---------------------------------------------------------------------------------------
@@ -714,7 +745,9 @@ std::size_t SoilBed::Impl::collectTouchingPairs(std::uint32_t first_pair, std::u
     const std::uint32_t pair = ended_pairs[k];
     touching[pair] = 0;
     pair_history.reset(pair);
-    reverse_reaction[reverse_slot[pair]] = PairReaction{};
+    if (spill_slot[pair] != kNoSpill) {
+      spill_reaction[spill_slot[pair]] = PairReaction{};
+    }
   }
   return count;
 }
@@ -951,15 +984,21 @@ void SoilBed::Impl::storePairResults(std::size_t first, std::size_t last, std::s
   const double* __restrict torque_j_y = batch.torque_j_y.data();
   const double* __restrict torque_j_z = batch.torque_j_z.data();
   const std::uint32_t* __restrict pairs = batch.pair.data();
-  PairReaction* __restrict reactions = reverse_reaction.data();
-  const std::uint32_t* __restrict slots = reverse_slot.data();
+  const std::uint32_t* __restrict partners = batch.sphere_j.data();
+  const std::uint32_t* __restrict spills = spill_slot.data();
   std::uint8_t* __restrict touching = pair_touching.data();
   for (std::size_t c = 0; c < count; ++c) {
     const std::uint32_t pair = pairs[c];
     touching[pair] = 1;
-    PairReaction& reaction = reactions[slots[pair]];
-    reaction.force = Vec3(force_x[c], force_y[c], force_z[c]);
-    reaction.torque_j = Vec3(torque_j_x[c], torque_j_y[c], torque_j_z[c]);
+    const Vec3 force(force_x[c], force_y[c], force_z[c]);
+    const Vec3 torque_j(torque_j_x[c], torque_j_y[c], torque_j_z[c]);
+    pair_force[pair] = force;
+    if (spills[pair] == kNoSpill) {
+      partner_force[partners[c]] += force;
+      partner_torque[partners[c]] += torque_j;
+    } else {
+      spill_reaction[spills[pair]] = PairReaction{force, torque_j};
+    }
     if (law.overlap[c] > batch.overlap_allowance[c] && (!failure.failed || pair < failure.order)) {
       const std::uint32_t i = batch.sphere_i[c];
       const std::uint32_t j = batch.sphere_j[c];
@@ -1045,6 +1084,40 @@ void SoilBed::Impl::wallForces(const WallCall& wall_call, std::size_t slot,
   }
 }
 
+// The pairs listed by the in-play spheres [begin, end) (one pair block), in batches of about
+// kBatchPairs listed pairs: the batch's arrays stay in the L1/L2 cache.
+template <class SoilCall>
+void SoilBed::Impl::pairBlockForces(const SoilCall& soil_call, std::size_t begin, std::size_t end,
+                                    PairBatch& batch, HealthFailure& failure) {
+  for (std::size_t k = begin; k < end; ++k) {
+    partner_force[in_play_spheres[k]].setZero();
+    partner_torque[in_play_spheres[k]].setZero();
+  }
+  std::size_t first = begin;
+  while (first < end) {
+    // The spheres [first, last) list at most the batch's capacity of pairs.
+    std::size_t last = first;
+    std::size_t listed = 0;
+    while (last < end) {
+      const std::uint32_t sphere = in_play_spheres[last];
+      const std::size_t pairs = list.offsets[sphere + 1] - list.offsets[sphere];
+      if (last > first && listed + pairs > kBatchPairs) {
+        break;
+      }
+      listed += pairs;
+      ++last;
+    }
+    batch.reserve(listed); // only a sphere with more than kBatchPairs partners grows it
+    const std::uint32_t first_pair = list.offsets[in_play_spheres[first]];
+    const std::uint32_t end_pair = list.offsets[in_play_spheres[last - 1] + 1];
+    const std::size_t count = collectTouchingPairs(first_pair, end_pair, batch);
+    pairKinematics(count, first_pair, batch);
+    pairLaw(soil_call, count, batch);
+    storePairResults(first, last, count, batch, failure);
+    first = last;
+  }
+}
+
 template <class SoilCall, class WallCall>
 void SoilBed::Impl::pairAndWallForces(const SoilCall& soil_call, const WallCall& wall_call) {
   const std::size_t in_play_count = in_play_spheres.size();
@@ -1055,40 +1128,36 @@ void SoilBed::Impl::pairAndWallForces(const SoilCall& soil_call, const WallCall&
   }
   listed_force.resize(spheres.size());
   listed_torque.resize(spheres.size());
-  // Batches of about this many listed pairs: the batch's arrays stay in the L1/L2 cache.
-  constexpr std::size_t kBatchPairs = 512;
-  // Pairs are computed independently and stored per pair; the sums per body are formed
-  // afterwards in a fixed order, so the thread count never changes a bit of the result.
+  // A thread takes whole pair blocks; each sum has an order fixed by the blocks
+  // (soil_bed_impl.h), so the thread count never changes a bit of the result.
+  // The threads share the blocks by their listed pairs (the work), not by their spheres.
+  const std::size_t block_count = block_start.size() - 1;
+  const auto firstPairOfBlock = [&](std::size_t block) -> std::size_t {
+    return block < block_count ? list.offsets[in_play_spheres[block_start[block]]]
+                               : list.offsets[in_play_spheres.back() + 1];
+  };
+  std::vector<std::size_t> thread_first_block(thread_count + 1, block_count);
+  if (block_count > 0) {
+    const std::size_t first_pair = firstPairOfBlock(0);
+    const std::size_t pairs = firstPairOfBlock(block_count) - first_pair;
+    for (int thread = 0; thread < thread_count; ++thread) {
+      const std::size_t share = first_pair + pairs * thread / thread_count;
+      std::size_t block = thread == 0 ? 0 : thread_first_block[thread - 1];
+      while (block < block_count && firstPairOfBlock(block) < share) {
+        ++block;
+      }
+      thread_first_block[thread] = thread == 0 ? 0 : block;
+    }
+  }
 #pragma omp parallel num_threads(thread_count)
   {
     const int thread = omp_get_thread_num();
     HealthFailure& failure = failures[thread];
     PairBatch& batch = pair_batches[thread];
     batch.reserve(kBatchPairs);
-    const std::size_t begin = in_play_count * thread / thread_count;
-    const std::size_t end = in_play_count * (thread + 1) / thread_count;
-    std::size_t first = begin;
-    while (first < end) {
-      // The spheres [first, last) list at most the batch's capacity of pairs.
-      std::size_t last = first;
-      std::size_t listed = 0;
-      while (last < end) {
-        const std::uint32_t sphere = in_play_spheres[last];
-        const std::size_t pairs = list.offsets[sphere + 1] - list.offsets[sphere];
-        if (last > first && listed + pairs > kBatchPairs) {
-          break;
-        }
-        listed += pairs;
-        ++last;
-      }
-      batch.reserve(listed); // only a sphere with more than kBatchPairs partners grows it
-      const std::uint32_t first_pair = list.offsets[in_play_spheres[first]];
-      const std::uint32_t end_pair = list.offsets[in_play_spheres[last - 1] + 1];
-      const std::size_t count = collectTouchingPairs(first_pair, end_pair, batch);
-      pairKinematics(count, first_pair, batch);
-      pairLaw(soil_call, count, batch);
-      storePairResults(first, last, count, batch, failure);
-      first = last;
+    for (std::size_t block = thread_first_block[thread]; block < thread_first_block[thread + 1];
+         ++block) {
+      pairBlockForces(soil_call, block_start[block], block_start[block + 1], batch, failure);
     }
 
     // Walls (the list is short: spheres near a wall).
@@ -1121,11 +1190,11 @@ void SoilBed::Impl::gatherBodyForce(std::uint32_t body) {
     if (spheres.role[sphere] != SphereRole::Moving) {
       continue;
     }
-    Vec3 sphere_force = listed_force[sphere];
-    Vec3 sphere_torque = listed_torque[sphere];
-    for (std::uint32_t k = reverse_offsets[sphere]; k < reverse_offsets[sphere + 1]; ++k) {
-      sphere_force -= reverse_reaction[k].force;
-      sphere_torque += reverse_reaction[k].torque_j;
+    Vec3 sphere_force = listed_force[sphere] - partner_force[sphere];
+    Vec3 sphere_torque = listed_torque[sphere] + partner_torque[sphere];
+    for (std::uint32_t k = spill_offsets[sphere]; k < spill_offsets[sphere + 1]; ++k) {
+      sphere_force -= spill_reaction[k].force;
+      sphere_torque += spill_reaction[k].torque_j;
     }
     for (std::uint32_t slot = wall_offsets[sphere]; slot < wall_offsets[sphere + 1]; ++slot) {
       sphere_force += wall_force[slot];
@@ -1782,7 +1851,7 @@ std::vector<BedContact> SoilBed::contacts() const {
       contact.effective_radius = bed.spheres.radius[i] * bed.spheres.radius[j] /
                                  (bed.spheres.radius[i] + bed.spheres.radius[j]);
       contact.normal = separation.normalized();
-      contact.force = bed.reverse_reaction[bed.reverse_slot[pair]].force;
+      contact.force = bed.pair_force[pair];
       contact.normal_force = contact.force.dot(contact.normal);
       found.push_back(contact);
     }

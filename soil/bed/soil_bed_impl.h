@@ -21,7 +21,8 @@ struct WallContactSlot {
   int wall = 0;
 };
 
-// The result of one listed pair that its partner j collects in gatherBodyForce.
+// The result of a listed pair whose partner j is in a later pair block, which j collects in
+// gatherBodyForce.
 struct PairReaction {
   Vec3 force = Vec3::Zero();    // on the listing sphere i (j gets minus this), N
   Vec3 torque_j = Vec3::Zero(); // about the centre of sphere j, N m
@@ -124,6 +125,10 @@ public:
   void pairLaw(const SoilCall& soil_call, std::size_t count, PairBatch& batch);
   void storePairResults(std::size_t first, std::size_t last, std::size_t count, PairBatch& batch,
                         HealthFailure& failure);
+  void assignPairBlocks();
+  template <class SoilCall>
+  void pairBlockForces(const SoilCall& soil_call, std::size_t begin, std::size_t end,
+                       PairBatch& batch, HealthFailure& failure);
   template <class WallCall>
   void wallForces(const WallCall& wall_call, std::size_t slot, ContactKinematics& kinematics,
                   HealthFailure& failure);
@@ -161,16 +166,30 @@ public:
   // neighbour list and per-pair data
   CellGrid grid;
   HalfNeighbourList list;
-  // The pairs where a sphere is the partner j, in CSR form by j (ascending pair order within a
-  // sphere): reverse_slot[pair] is the pair's place there.
-  std::vector<std::uint32_t> reverse_offsets;
-  std::vector<std::uint32_t> reverse_slot;
   PairHistories pair_history;
   std::vector<std::uint8_t> pair_touching;
-  // What sphere j of each listed pair gets, stored by reverse slot: the pair loop writes it
-  // once, scattered, and gatherBodyForce reads each sphere's entries in one run (a scattered
-  // read stalls the loop; a scattered write does not). Zero while the pair does not touch.
-  std::vector<PairReaction> reverse_reaction;
+  // The force on the listing sphere i of each touching listed pair, N (for contacts(); written
+  // in pair order, read by nothing in the step).
+  std::vector<Vec3> pair_force;
+  // Pair blocks: the in-play spheres in fixed runs, in-play indices
+  // [block_start[b], block_start[b + 1]). Their length depends on the bed alone, never on the
+  // thread count; a thread takes whole blocks. A pair whose partner j lies in the listing
+  // sphere's own block adds its reaction to j's block sums (partner_force, partner_torque) as
+  // it is computed, in pair order; a pair whose partner lies in a later block (partners are > i)
+  // stores it at j's spill slot, which gatherBodyForce reads. Either way every sum has an order
+  // fixed by the blocks, so the thread count never changes a bit.
+  std::vector<std::uint32_t> block_start;
+  // Per listed pair: its place in spill_reaction, or kNoSpill when the partner is in the
+  // listing sphere's block. The spill slots of a sphere are contiguous, ascending pair order:
+  // spill_offsets is their CSR form by partner sphere.
+  static constexpr std::uint32_t kNoSpill = 0xffffffffu;
+  std::vector<std::uint32_t> spill_slot;
+  std::vector<std::uint32_t> spill_offsets;
+  std::vector<PairReaction> spill_reaction; // zero while the pair does not touch
+  // Per sphere: the sums of the reactions of the block's own pairs where it is the partner j:
+  // the force on i (j gets minus it), N, and the torque about j's centre, N m.
+  std::vector<Vec3> partner_force;
+  std::vector<Vec3> partner_torque;
   // Per sphere: the sums of force and torque (about its centre) over the pairs it lists, in
   // list order (the first part of gatherBodyForce's fixed order), written by the pair loop.
   std::vector<Vec3> listed_force;

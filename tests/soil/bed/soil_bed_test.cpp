@@ -71,14 +71,15 @@ double hertzElasticEnergy(const SoilBed& bed) {
 
 // A loose random gas of spheres and clumps on a lattice (no initial overlaps).
 void addRandomGas(SoilBed& bed, std::uint64_t seed, int per_side_x, int per_side_y, int layers,
-                  double speed) {
+                  double speed, double base_height = 0.9e-3) {
   std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const double spacing = 1.8e-3;
   for (int layer = 0; layer < layers; ++layer) {
     for (int iy = 0; iy < per_side_y; ++iy) {
       for (int ix = 0; ix < per_side_x; ++ix) {
-        const Vec3 position((ix + 0.5) * spacing, (iy + 0.5) * spacing, 0.9e-3 + layer * spacing);
+        const Vec3 position((ix + 0.5) * spacing, (iy + 0.5) * spacing,
+                            base_height + layer * spacing);
         const Vec3 velocity(speed * unit(random), speed * unit(random), speed * unit(random));
         if ((ix + iy + layer) % 2 == 0) {
           const Quaternion orientation =
@@ -326,6 +327,56 @@ TEST(SoilBed, SameRunGivesTheSameStateHashTwiceAndWithOneOrTwoThreads) {
   EXPECT_EQ(once, runCohesiveBox(seed, 0.2e-3, 1, true));
   EXPECT_EQ(once, runCohesiveBox(seed, 0.2e-3, 2, true));
   EXPECT_NE(once, runCohesiveBox(seed + 1, 0.2e-3, 1, true)) << "the hash must see the state";
+}
+
+// A periodic gas of 2 400 spheres (1 200 bodies, half of them clumps) far above the floor and
+// without gravity: nothing outside acts on it. That is ten pair blocks of 256 spheres
+// (soil_bed_impl.h), so many contacts join spheres of two blocks and hand j's reaction over
+// through a spill slot.
+SoilBed blockGas(std::uint64_t seed, int threads) {
+  SoilBedOptions options = hertzOptions(0.5, 0.5);
+  options.threads = threads;
+  options.min_work_per_thread = 64; // both threads work on this bed
+  BedDomain domain;
+  constexpr int kPerSide = 20;
+  domain.length = kPerSide * 1.8e-3; // the gas's lattice spacing
+  domain.width = domain.length;
+  domain.gravity = Vec3::Zero();
+  SoilBed bed(hertzSettings(), domain, options);
+  addRandomGas(bed, seed, kPerSide, kPerSide, 3, 0.3, 15e-3);
+  return bed;
+}
+
+Vec3 totalMomentum(const SoilBed& bed) {
+  Vec3 momentum = Vec3::Zero();
+  for (const ParticleState& particle : bed.particles()) {
+    momentum += bed.particleMass(particle.id) * particle.velocity;
+  }
+  return momentum;
+}
+
+double totalMomentumMagnitudes(const SoilBed& bed) {
+  double sum = 0.0;
+  for (const ParticleState& particle : bed.particles()) {
+    sum += bed.particleMass(particle.id) * particle.velocity.norm();
+  }
+  return sum;
+}
+
+TEST(SoilBed, ContactsAcrossPairBlocksConserveMomentumAndKeepTheBitsForTwoThreads) {
+  const std::uint64_t seed = testing::testSeed(5);
+  SoilBed bed = blockGas(seed, 1);
+  ASSERT_EQ(bed.sphereCount(), 2400u);
+  const Vec3 start = totalMomentum(bed);
+  const double scale = totalMomentumMagnitudes(bed);
+  const double start_energy = bed.kineticEnergy();
+  bed.steps(2000); // 25 ms: each body crosses some 4 lattice gaps, none reaches the floor
+  EXPECT_LT(bed.kineticEnergy(), 0.9 * start_energy) << "the spheres must have collided (e = 0.5)";
+  EXPECT_LT((totalMomentum(bed) - start).norm(), 1e-12 * scale)
+      << "a pair's two reactions must cancel, also where they cross a block";
+  SoilBed two_threads = blockGas(seed, 2);
+  two_threads.steps(2000);
+  EXPECT_EQ(bed.stateHash(), two_threads.stateHash());
 }
 
 } // namespace
