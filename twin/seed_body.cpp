@@ -32,9 +32,13 @@ SeedBody makeSeedBody(const seeds::SeedModel& mean_model, double scale, double d
   body.mass = mass.mass;
   body.principal_inertia = mass.principal_moments;
   body.principal_to_body = Eigen::Quaterniond(axes);
-  body.equivalent_radius = std::cbrt(3.0 * mass.volume / (4.0 * std::numbers::pi));
+  body.equivalent_radius = equivalentRadius(mean_model, scale);
   body.axes = seeds::scaledAxes(mean_model.axes, scale);
   return body;
+}
+
+double equivalentRadius(const seeds::SeedModel& mean_model, double scale) {
+  return scale * std::cbrt(3.0 * mean_model.mass.volume / (4.0 * std::numbers::pi));
 }
 
 machines::ContactPairCoefficients contactCoefficients(const soil::EepaParameters& pair) {

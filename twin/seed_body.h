@@ -24,6 +24,10 @@ struct SeedBody {
 
 SeedBody makeSeedBody(const seeds::SeedModel& mean_model, double scale, double density);
 
+// The radius of the sphere of the same volume as a seed model scaled by `scale`, m
+// (SeedBody::equivalent_radius of the body makeSeedBody builds).
+double equivalentRadius(const seeds::SeedModel& mean_model, double scale);
+
 // Bullet's description of the seed at a pose given for its body (L, W, T) axes.
 // The restitution, sliding and rolling friction of an EEPA pair (paper Tables 1 and 9) as
 // Bullet's contact takes them.

@@ -61,6 +61,14 @@ double fallTime(const machines::SeedRelease& release, double drop, double gravit
   return (vz + std::sqrt(vz * vz + 2.0 * gravity * drop)) / gravity;
 }
 
+// Gravity in the twin's frame: the tray's (tilted with an inclined tray), or straight down on
+// the bare belt, m/s^2.
+Vector3d twinGravity(const Layout& layout) {
+  return layout.belt.surface == machines::BeltSurface::TrayOnBelt
+             ? machines::trayGravity(layout.tray, layout.effects)
+             : Vector3d(0.0, 0.0, -9.81);
+}
+
 // Where a ballistic seed from this release first reaches the surface z = 0 (flat tray).
 Vector2d ballisticLanding(const machines::SeedRelease& release, double drop, double gravity) {
   return release.position.head<2>() + release.velocity.head<2>() * fallTime(release, drop, gravity);
@@ -79,8 +87,7 @@ public:
       : layout_(layout), species_(species), options_(options), snapshots_(snapshots),
         on_soil_(layout.belt.surface == machines::BeltSurface::TrayOnBelt),
         rigid_soil_(on_soil_ && layout.tray.soil_model == machines::SoilModel::Rigid),
-        gravity_(on_soil_ ? machines::trayGravity(layout.tray, layout.effects)
-                          : Vector3d(0.0, 0.0, -9.81)),
+        gravity_(twinGravity(layout)),
         belt_(machines::BeltMotion::from(layout.belt.speed, layout.effects.belt_speed_ripple)),
         world_(machines::RigidWorldSettings{.gravity = gravity_}) {
     applySeedSoilEffects();
@@ -153,8 +160,8 @@ private:
       seed.release_orientation = plan[i].orientation;
       seed.outcome.seed_id = static_cast<int>(i);
       seed.planned_landing =
-          seed.release.time +
-          fallTime(seed.release, std::max(seed.release.position.z(), 0.0), -gravity_.z());
+          seed.release.time + fallTime(seed.release, std::max(seed.release.position.z(), 0.0),
+                                       -gravity_.z()); // as planStripSeeds
       seed.outcome.row = plan[i].release.row;
       seed.outcome.release_time = plan[i].release.time;
       seed.outcome.release_position = plan[i].release.position;
@@ -666,10 +673,13 @@ std::vector<PlannedSeed> planStripSeeds(const Layout& layout, const SeedSpecies&
   // Keep seeds that land on the tray with room for their soil window around them.
   const bool on_soil = layout.belt.surface == machines::BeltSurface::TrayOnBelt;
   const double margin = 0.5 * layout.tray.window_tiles * layout.tray.patch_size;
-  const double drop = wheel.centre_height - wheel.radius;
+  // The fall from the release point to the tray's surface, as the twin plans each landing
+  // (trackSeeds).
+  const double gravity = -twinGravity(layout).z();
   std::vector<machines::SeedRelease> kept;
   for (const machines::SeedRelease& release : releases) {
-    const Vector2d landing = ballisticLanding(release, drop, 9.81);
+    const Vector2d landing =
+        ballisticLanding(release, std::max(release.position.z(), 0.0), gravity);
     const bool on_tray = landing.x() > margin && landing.x() < tray_length - margin &&
                          std::abs(landing.y()) < 0.5 * layout.tray.width - margin;
     if (on_tray || !on_soil)
@@ -680,14 +690,17 @@ std::vector<PlannedSeed> planStripSeeds(const Layout& layout, const SeedSpecies&
   const auto lot =
       seeds::sampleSeedLot(seeds::volumeDistribution(species.variety),
                            layout.seeds.min_volume_fraction, static_cast<int>(kept.size()), random);
-  // The seed's equivalent radius for the guard-edge roll-off: its volume's sphere.
-  const seeds::Variety& variety = species.variety;
-  const double mean_radius = 0.5 * std::cbrt(variety.length * variety.width * variety.thickness);
+  // The guard-edge roll-off rolls the sphere of the seed body's volume (the radius the twin's
+  // Bullet body gets, SeedBody::equivalent_radius).
+  const bool roll_off = wheel.mode == machines::WheelMode::Kinematic &&
+                        wheel.kinematic_release == machines::KinematicRelease::GuardEdgeRoll;
+  const seeds::SeedModel mean_model =
+      roll_off ? seeds::meanSeedModel(species.variety, seedShapeModel(layout)) : seeds::SeedModel{};
   std::vector<PlannedSeed> plan;
   for (size_t i = 0; i < kept.size(); ++i) {
-    if (wheel.mode == machines::WheelMode::Kinematic &&
-        wheel.kinematic_release == machines::KinematicRelease::GuardEdgeRoll)
-      machines::rollOverGuardEdge(kept[i], wheel, track, lot[i].scale * mean_radius, 9.81);
+    if (roll_off)
+      machines::rollOverGuardEdge(kept[i], wheel, track, equivalentRadius(mean_model, lot[i].scale),
+                                  9.81);
     // Seeds leave their cells in no particular orientation.
     plan.push_back({kept[i], lot[i].scale, seeds::uniformRotation(random)});
   }
