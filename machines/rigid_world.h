@@ -11,6 +11,7 @@
 // values (paper Table 1 for seed-seed); rho = mu_r R (constant-torque model, eq. 12).
 // Units SI.
 
+#include "machines/gravity.h"
 #include "machines/height_field.h"
 
 #include <Eigen/Core>
@@ -87,7 +88,7 @@ struct CompoundPart {
 };
 
 struct RigidWorldSettings {
-  Eigen::Vector3d gravity{0.0, 0.0, -9.81}; // m/s^2
+  Eigen::Vector3d gravity{0.0, 0.0, -kStandardGravity}; // m/s^2
   int solver_iterations = 20;
   // Bullet zeroes restitution below this approach speed (its default 0.2 m/s would kill the
   // small bounces the paper measures, 1-2 mm, i.e. ~0.15 m/s).

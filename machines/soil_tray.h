@@ -17,6 +17,7 @@
 // Units SI.
 
 #include "machines/effects_settings.h"
+#include "machines/gravity.h"
 #include "machines/seedbed_belt_settings.h"
 #include "soil/bed/soil_bed.h"
 
@@ -28,7 +29,7 @@
 namespace seedtwin::machines {
 
 Eigen::Vector3d trayGravity(const SoilTraySettings& tray, const EffectsSettings& effects,
-                            double gravity = 9.81);
+                            double gravity = kStandardGravity);
 
 // How far below the patch's surface the relief is carved from (m): 2 RMS amplitudes, so
 // only the Gaussian relief's highest peaks (above 2 A, about 2 % of the surface) find no

@@ -1,5 +1,6 @@
 #include "twin/piling_experiment.h"
 
+#include "machines/gravity.h"
 #include "machines/rigid_world.h"
 #include "seeds/orientation.h"
 #include "seeds/random.h"
@@ -61,9 +62,10 @@ PileRecord runPile(const PilingInputs& inputs, std::uint64_t seed, int replicate
   const auto wall_start = std::chrono::steady_clock::now();
   const machines::LoadingBoxSettings& box_settings = inputs.box;
   std::mt19937_64 random(seed);
-  machines::RigidWorld world(machines::RigidWorldSettings{.gravity = {0.0, 0.0, -9.81}});
+  machines::RigidWorld world(
+      machines::RigidWorldSettings{.gravity = {0.0, 0.0, -machines::kStandardGravity}});
   const seeds::SeedModel model = seeds::meanSeedModel(inputs.variety, inputs.shape);
-  const double mean_radius = std::cbrt(model.mass.volume * 3.0 / (4.0 * std::numbers::pi));
+  const double mean_radius = equivalentRadius(model, 1.0);
   const machines::SurfacePairMapping soil =
       machines::mapSeedAndSurface(inputs.seed_seed, inputs.seed_soil, mean_radius);
   const machines::SurfacePairMapping walls =

@@ -4,6 +4,7 @@
 #include "twin/rigid_soil.h"
 #include "twin/seed_body.h"
 
+#include "machines/gravity.h"
 #include "machines/height_field.h"
 #include "machines/metering_wheel.h"
 #include "machines/rigid_world.h"
@@ -66,7 +67,7 @@ double fallTime(const machines::SeedRelease& release, double drop, double gravit
 Vector3d twinGravity(const Layout& layout) {
   return layout.belt.surface == machines::BeltSurface::TrayOnBelt
              ? machines::trayGravity(layout.tray, layout.effects)
-             : Vector3d(0.0, 0.0, -9.81);
+             : Vector3d(0.0, 0.0, -machines::kStandardGravity);
 }
 
 // Where a ballistic seed from this release first reaches the surface z = 0 (flat tray).
@@ -700,7 +701,7 @@ std::vector<PlannedSeed> planStripSeeds(const Layout& layout, const SeedSpecies&
   for (size_t i = 0; i < kept.size(); ++i) {
     if (roll_off)
       machines::rollOverGuardEdge(kept[i], wheel, track, equivalentRadius(mean_model, lot[i].scale),
-                                  9.81);
+                                  machines::kStandardGravity);
     // Seeds leave their cells in no particular orientation.
     plan.push_back({kept[i], lot[i].scale, seeds::uniformRotation(random)});
   }
