@@ -7,25 +7,24 @@
 //   active_region_ensemble --arm active|full|wide --throws N [--first K] [--out FILE.csv]
 //                          [--radius D] [--set KEY=VALUE ...] [--label NAME]
 //
-// Throw k: SN42 released 150 mm above the tray with 0.3 m/s along travel (the long test
-// StripTwin.ActiveRegionGivesTheRestPositionOfAFullyDynamicBed), landing flat, its release
-// point shifted by (0.37 k, 0.23 k) mm so that each throw meets another arrangement of grains;
-// the same k lands on the same grains in every arm. Arm `active`: the layout's default active
-// region (2 seed diameters since 19 Dec 2026; the rows of
+// Throw k: SN42 released 150 mm above the tray with 0.3 m/s along travel, landing flat, its
+// release point shifted by (0.37 k, 0.23 k) mm so that each throw meets another arrangement of
+// grains; the same k lands on the same grains in every arm (twin/throw_ensemble.h). Arm `active`:
+// the layout's default active region (2 seed diameters since 19 Dec 2026; the rows of
 // bench/results/active_region_ensemble_2026-12-18.csv were made at the earlier 1.5, which is
 // `--arm wide --radius 1.5` now); arm `full`: every grain of the 2 x 2-tile window integrated; arm
 // `wide`: an active region of --radius seed diameters. One thread per run; run the arms as
-// separate processes. One CSV row per throw, written when it ends.
+// separate processes. One CSV row per throw, written when it ends. Every arm runs on the one
+// cached settled patch the tray is tiled with, so the ensemble resolves an effect on that
+// patch; the arrangement of another pour moves the rolls several fold (docs/soil.md, "The
+// settled patch decides more than the active region").
 
-#include "seeds/orientation.h"
 #include "twin/soil_patch_cache.h"
-#include "twin/strip_experiment.h"
-#include "twin/strip_twin.h"
+#include "twin/throw_ensemble.h"
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -35,25 +34,16 @@ using namespace seedtwin;
 
 StripRunResult throwOnce(const std::string& arm, double wide_radius,
                          const std::vector<std::string>& extra_overrides, int throw_index) {
-  std::vector<std::string> overrides{"run.time_limit_s=1.5", "tray.window_tiles=2"};
+  std::vector<std::string> overrides;
   if (arm == "full") {
     overrides.emplace_back("soil.active_radius_seed_diameters=100");
   } else if (arm == "wide") {
     overrides.emplace_back("soil.active_radius_seed_diameters=" + std::to_string(wide_radius));
   }
   overrides.insert(overrides.end(), extra_overrides.begin(), extra_overrides.end());
-  const StripExperiment experiment = loadStripExperiment("", overrides);
-  std::mt19937_64 random(5);
-  PlannedSeed seed;
-  seed.release.time = 0.0;
-  seed.release.position =
-      Eigen::Vector3d(0.25 + 0.37e-3 * throw_index, 0.23e-3 * throw_index, 0.15);
-  seed.release.velocity.x() = 0.3;
-  seed.orientation = seeds::impactOrientation(seeds::ImpactOrientation::Horizontal, random);
   static const PatchProvider patches =
       cachedSoilPatches(std::filesystem::path(SEEDTWIN_BENCH_CACHE_DIR), 1, nullptr);
-  return runTwin(experiment.layout.bound.settings, experiment.species(), {seed}, patches,
-                 {.threads = 1, .seed = 5, .progress = {}});
+  return runEnsembleThrow(overrides, throw_index, patches, 1);
 }
 
 } // namespace

@@ -83,6 +83,7 @@ add_library(seedtwin_twin STATIC
   strip_experiment.cpp
   strip_report.cpp
   strip_twin.cpp
+  throw_ensemble.cpp
   throwing_experiment.cpp
   sweep/grid.cpp
   sweep/grid_file.cpp

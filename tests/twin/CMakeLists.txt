@@ -94,11 +94,12 @@ if(SEEDTWIN_BUILD_SLOW_TESTS)
   # take minutes each, carry label `long`, and run with `ctest --test-dir build -L long` (CI
   # leaves them out to stay under 20 minutes; README, Status). So does the throwing test on the
   # inclined plane (14 min; it fails today: on 15 degrees the seed rolls 508 mm and does not
-  # stop, against the paper's 43 mm). The settled soil patch they share is built once, by a
-  # setup test.
+  # stop, against the paper's 43 mm), the strip-width trend per variety (about an hour each on
+  # 2 cores, hence the 2-hour limit) and the seed shape's direction on the grains (half an
+  # hour). The settled soil patch they share is built once, by a setup test.
   add_executable(twin_physics_tests strip_twin_test.cpp)
   add_executable(twin_physics_long_tests strip_twin_long_test.cpp strip_width_trend_test.cpp
-                                         throwing_physics_test.cpp)
+                                         seed_shape_dem_test.cpp throwing_physics_test.cpp)
   foreach(physics_test twin_physics_tests twin_physics_long_tests)
     target_link_libraries(${physics_test} PRIVATE seedtwin::twin GTest::gtest_main seedtwin_warnings)
     target_compile_definitions(${physics_test} PRIVATE SEEDTWIN_BINARY_DIR="${PROJECT_BINARY_DIR}")
@@ -106,7 +107,7 @@ if(SEEDTWIN_BUILD_SLOW_TESTS)
   gtest_discover_tests(twin_physics_tests DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS slow TIMEOUT 900 FIXTURES_REQUIRED twin_soil_patch)
   gtest_discover_tests(twin_physics_long_tests DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS long TIMEOUT 3600 FIXTURES_REQUIRED twin_soil_patch)
+    PROPERTIES LABELS long TIMEOUT 7200 FIXTURES_REQUIRED twin_soil_patch)
   add_test(NAME twin_soil_patch_setup
     COMMAND seedtwin -q run --set seeds.max_count=1 --set seeds.variety=SN42 --set run.time_limit_s=0.01
             --cache ${PROJECT_BINARY_DIR}/test-soil-cache --out ${PROJECT_BINARY_DIR}/test-soil-patch-out)

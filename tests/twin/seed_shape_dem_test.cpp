@@ -1,0 +1,54 @@
+// Claims (issue "strip-width twin", effects: a test per effect checks the direction physics
+// predicts), label long (32 DEM throws on 2 threads: 46 min with other jobs on the machine):
+// - seed_shape on the DEM soil: the equal-volume sphere (`effects.seed_shape.model=sphere`)
+//   rolls further than the 13-sphere clump, because the clump's bumps catch on 1 mm grains
+//   that a smooth sphere rolls over. On a rigid plane the sign is not a claim (there the shape
+//   only changes the rolling lever; tests/twin/strip_twin_soil_effects_test.cpp).
+// A single throw on grains is chaotic, so the claim is made over the 16 paired throws of the
+// active-region ensemble (twin/throw_ensemble.h, bench/active_region_ensemble): the mean of
+// the paired roll differences is positive by more than its one-sided 95 % confidence bound
+// (Student t, 15 degrees of freedom: 1.753 standard errors). Measured: +2.64 +- 1.07 mm
+// (t = 2.5, 11 of 16 further) by the bench on 19 Dec 2026 on the patch poured before the soil
+// bed's pair blocks; +0.58 +- 0.19 mm (t = 3.1, 14 of 16 further; mean clump roll 1.36 mm) by
+// this test on 21 Dec on the patch poured since (docs/soil.md: the patch moves the rolls).
+
+#include "twin/throw_ensemble.h"
+#include "twin_fixture.h"
+
+#include <cmath>
+#include <cstdio>
+#include <gtest/gtest.h>
+#include <vector>
+
+namespace seedtwin {
+namespace {
+
+TEST(SeedShapeOnTheDemSoil, TheEqualVolumeSphereRollsFurtherThanTheClumpOverPairedThrows) {
+  constexpr int kThrows = 16;
+  constexpr double kOneSidedT95 = 1.753; // Student t, 15 degrees of freedom
+  std::vector<double> roll_differences;  // sphere minus clump, m
+  for (int k = 0; k < kThrows; ++k) {
+    // The built-in bench's seed is the 13-sphere clump.
+    const SeedOutcome clump = runEnsembleThrow({}, k, testing::testPatches(), 2).seeds.at(0);
+    const SeedOutcome sphere =
+        runEnsembleThrow({"effects.seed_shape.model=sphere"}, k, testing::testPatches(), 2)
+            .seeds.at(0);
+    EXPECT_TRUE(clump.settled && sphere.settled) << "throw " << k;
+    roll_differences.push_back(sphere.roll - clump.roll);
+    std::printf("throw %d: roll clump %.2f mm, sphere %.2f mm\n", k, clump.roll * 1e3,
+                sphere.roll * 1e3);
+  }
+  double mean = 0.0;
+  for (const double difference : roll_differences)
+    mean += difference / kThrows;
+  double variance = 0.0;
+  for (const double difference : roll_differences)
+    variance += (difference - mean) * (difference - mean) / (kThrows - 1);
+  const double standard_error = std::sqrt(variance / kThrows);
+  std::printf("sphere minus clump: %+.2f +- %.2f mm (t = %.2f)\n", mean * 1e3, standard_error * 1e3,
+              mean / standard_error);
+  EXPECT_GT(mean, kOneSidedT95 * standard_error);
+}
+
+} // namespace
+} // namespace seedtwin

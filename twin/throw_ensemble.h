@@ -1,0 +1,27 @@
+#pragma once
+// Throws paired by landing (docs/soil.md, "Active window"; docs/fidelity.md, seed shape). A
+// single oblique throw on 1 mm grains is chaotic (a speed changed by one part in a billion
+// moves its rest point by 0.4 mm), so an effect on the roll is measured over an ensemble of
+// throws that land on different grains, throw k of every arm on the same grains: the arms
+// differ only in the layout overrides they add.
+
+#include "twin/soil_patch_cache.h"
+#include "twin/strip_twin.h"
+
+#include <string>
+#include <vector>
+
+namespace seedtwin {
+
+// Throw k: one seed of the layout's variety released 150 mm above the tray at
+// (250 + 0.37 k, 0.23 k) mm with 0.3 m/s along travel, landing flat (impact along its T axis;
+// the orientation drawn from random seed 5). Throw 0 is the long test's
+// StripTwin.ActiveRegionGivesTheRestPositionOfAFullyDynamicBed.
+PlannedSeed ensembleThrow(int throw_index);
+
+// Runs throw k of the built-in bench with `overrides` on top of the ensemble's own (a 1.5 s
+// time limit and a 2 x 2-tile window, 32 mm, so each throw takes about a minute).
+StripRunResult runEnsembleThrow(const std::vector<std::string>& overrides, int throw_index,
+                                const PatchProvider& patches, int threads);
+
+} // namespace seedtwin
