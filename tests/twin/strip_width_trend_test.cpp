@@ -1,7 +1,7 @@
 // Claims (issue "strip-width twin", acceptance; paper section 5.4, Figures 17-18), label long
-// (about an hour per variety on 2 cores: 6 DEM runs of 4 seeds, 590-1108 s each measured with
-// another job on the second core), for each variety, median of 3 replicates of
-// 4 seeds on one row of the built-in bench on the DEM soil tray:
+// (per variety 6 DEM runs of up to 4 seeds: 23-26 min on an idle 2-core machine, 160-310 s
+// per run, up to an hour with another job on the second core), for each variety, median of 3
+// replicates of 4 seeds on one row of the built-in bench on the DEM soil tray:
 // - the strip is wider (relative width) and more scattered (lateral SD) on the soil tray than
 //   on the bare belt, where seeds lie almost on a line;
 // - on the soil tray it is wider and more scattered at 1.57 m/s relative throwing speed
