@@ -56,8 +56,11 @@ bool isBulletBody(SeedPhase phase) {
   return phase == SeedPhase::Cell || phase == SeedPhase::Flight || phase == SeedPhase::Soil;
 }
 
-// Time for a ballistic seed from this release to fall `drop` below its release point, s.
-double fallTime(const machines::SeedRelease& release, double drop, double gravity) {
+// Time for a ballistic seed from this release to reach the tray's surface z = 0 (flat tray;
+// a release below it counts as on it), s. The twin's planned landing (progress ETA) and
+// planStripSeeds' tray filter both use it. gravity: the twin's, downward component, m/s^2.
+double timeToSurface(const machines::SeedRelease& release, double gravity) {
+  const double drop = std::max(release.position.z(), 0.0);
   const double vz = release.velocity.z();
   return (vz + std::sqrt(vz * vz + 2.0 * gravity * drop)) / gravity;
 }
@@ -71,8 +74,8 @@ Vector3d twinGravity(const Layout& layout) {
 }
 
 // Where a ballistic seed from this release first reaches the surface z = 0 (flat tray).
-Vector2d ballisticLanding(const machines::SeedRelease& release, double drop, double gravity) {
-  return release.position.head<2>() + release.velocity.head<2>() * fallTime(release, drop, gravity);
+Vector2d ballisticLanding(const machines::SeedRelease& release, double gravity) {
+  return release.position.head<2>() + release.velocity.head<2>() * timeToSurface(release, gravity);
 }
 
 // About how long a seed takes from its landing to the end of the rest criterion on the DEM
@@ -160,9 +163,7 @@ private:
       seed.body = makeSeedBody(mean_model, plan[i].scale, species_.variety.density);
       seed.release_orientation = plan[i].orientation;
       seed.outcome.seed_id = static_cast<int>(i);
-      seed.planned_landing =
-          seed.release.time + fallTime(seed.release, std::max(seed.release.position.z(), 0.0),
-                                       -gravity_.z()); // as planStripSeeds
+      seed.planned_landing = seed.release.time + timeToSurface(seed.release, -gravity_.z());
       seed.outcome.row = plan[i].release.row;
       seed.outcome.release_time = plan[i].release.time;
       seed.outcome.release_position = plan[i].release.position;
@@ -674,13 +675,10 @@ std::vector<PlannedSeed> planStripSeeds(const Layout& layout, const SeedSpecies&
   // Keep seeds that land on the tray with room for their soil window around them.
   const bool on_soil = layout.belt.surface == machines::BeltSurface::TrayOnBelt;
   const double margin = 0.5 * layout.tray.window_tiles * layout.tray.patch_size;
-  // The fall from the release point to the tray's surface, as the twin plans each landing
-  // (trackSeeds).
   const double gravity = -twinGravity(layout).z();
   std::vector<machines::SeedRelease> kept;
   for (const machines::SeedRelease& release : releases) {
-    const Vector2d landing =
-        ballisticLanding(release, std::max(release.position.z(), 0.0), gravity);
+    const Vector2d landing = ballisticLanding(release, gravity);
     const bool on_tray = landing.x() > margin && landing.x() < tray_length - margin &&
                          std::abs(landing.y()) < 0.5 * layout.tray.width - margin;
     if (on_tray || !on_soil)

@@ -8,8 +8,9 @@
 namespace seedtwin {
 
 PlannedSeed ensembleThrow(int throw_index) {
-  // The shift per throw, mm: more than a grain's radius between neighbours along the line of
-  // throws in both directions, so consecutive throws meet other grains.
+  // The shift per throw: a fraction of a 1 mm grain, different along and across travel, so
+  // that the 16 landings meet the grains at 16 different offsets (the bench's choice of
+  // 18 Dec 2026, kept so that its rows stay comparable).
   constexpr double kShiftAlongTravel = 0.37e-3; // m
   constexpr double kShiftAcross = 0.23e-3;      // m
   std::mt19937_64 random(5);

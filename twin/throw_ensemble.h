@@ -20,7 +20,7 @@ namespace seedtwin {
 PlannedSeed ensembleThrow(int throw_index);
 
 // Runs throw k of the built-in bench with `overrides` on top of the ensemble's own (a 1.5 s
-// time limit and a 2 x 2-tile window, 32 mm, so each throw takes about a minute).
+// time limit and a 2 x 2-tile window, 32 mm, so each throw takes one to two minutes).
 StripRunResult runEnsembleThrow(const std::vector<std::string>& overrides, int throw_index,
                                 const PatchProvider& patches, int threads);
 

@@ -95,8 +95,8 @@ if(SEEDTWIN_BUILD_SLOW_TESTS)
   # leaves them out to stay under 20 minutes; README, Status). So does the throwing test on the
   # inclined plane (14 min; it fails today: on 15 degrees the seed rolls 508 mm and does not
   # stop, against the paper's 43 mm), the strip-width trend per variety (about an hour each on
-  # 2 cores, hence the 2-hour limit) and the seed shape's direction on the grains (half an
-  # hour). The settled soil patch they share is built once, by a setup test.
+  # 2 cores, hence the 2-hour limit) and the seed shape's direction on the grains (30-46
+  # min). The settled soil patch they share is built once, by a setup test.
   add_executable(twin_physics_tests strip_twin_test.cpp)
   add_executable(twin_physics_long_tests strip_twin_long_test.cpp strip_width_trend_test.cpp
                                          seed_shape_dem_test.cpp throwing_physics_test.cpp)

@@ -12,6 +12,7 @@
 // bed's pair blocks; +0.58 +- 0.19 mm (t = 3.1, 14 of 16 further; mean clump roll 1.36 mm) by
 // this test on 21 Dec on the patch poured since (docs/soil.md: the patch moves the rolls).
 
+#include "twin/doe/distributions.h"
 #include "twin/throw_ensemble.h"
 #include "twin_fixture.h"
 
@@ -25,8 +26,8 @@ namespace {
 
 TEST(SeedShapeOnTheDemSoil, TheEqualVolumeSphereRollsFurtherThanTheClumpOverPairedThrows) {
   constexpr int kThrows = 16;
-  constexpr double kOneSidedT95 = 1.753; // Student t, 15 degrees of freedom
-  std::vector<double> roll_differences;  // sphere minus clump, m
+  const double one_sided_t95 = doe::tQuantile(0.95, kThrows - 1); // 1.753
+  std::vector<double> roll_differences;                           // sphere minus clump, m
   for (int k = 0; k < kThrows; ++k) {
     // The built-in bench's seed is the 13-sphere clump.
     const SeedOutcome clump = runEnsembleThrow({}, k, testing::testPatches(), 2).seeds.at(0);
@@ -47,7 +48,7 @@ TEST(SeedShapeOnTheDemSoil, TheEqualVolumeSphereRollsFurtherThanTheClumpOverPair
   const double standard_error = std::sqrt(variance / kThrows);
   std::printf("sphere minus clump: %+.2f +- %.2f mm (t = %.2f)\n", mean * 1e3, standard_error * 1e3,
               mean / standard_error);
-  EXPECT_GT(mean, kOneSidedT95 * standard_error);
+  EXPECT_GT(mean, one_sided_t95 * standard_error);
 }
 
 } // namespace
