@@ -51,6 +51,11 @@ struct SoilTraySettings {
   // The tray's soil is a tiling of one settled periodic patch of this side; a seed near the
   // soil gets a window of window_tiles x window_tiles patches around it.
   double patch_size = 0.016; // m
+  // Seed of the random pour that settles the patch: another seed is another arrangement of
+  // the same soil's grains (twin/soil_patch_cache.h). With patch_pours > 1, seed i of a run
+  // lands on the pour of seed patch_pour_seed + (i mod patch_pours).
+  int patch_pour_seed = 1;
+  int patch_pours = 1;
   int window_tiles = 4;
 };
 

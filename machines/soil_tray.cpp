@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 
 namespace seedtwin::machines {
 
@@ -42,24 +43,31 @@ double RandomSurface::height(double x, double y) const {
   return amplitude_ * std::sqrt(2.0 / static_cast<double>(modes_.size())) * sum;
 }
 
-SoilTray::SoilTray(const soil::SoilBedSettings& soil, SoilPatch patch, Eigen::Vector3d gravity,
-                   RandomSurface surface)
-    : soil_(soil), patch_(std::move(patch)), gravity_(std::move(gravity)),
-      surface_(std::move(surface)) {}
+SoilTray::SoilTray(const soil::SoilBedSettings& soil, std::vector<SoilPatch> pours,
+                   Eigen::Vector3d gravity, RandomSurface surface)
+    : soil_(soil), pours_(std::move(pours)), gravity_(std::move(gravity)),
+      surface_(std::move(surface)) {
+  if (pours_.empty())
+    throw std::invalid_argument("SoilTray needs at least one settled patch");
+  for (const SoilPatch& patch : pours_)
+    if (patch.length != pours_.front().length || patch.width != pours_.front().width)
+      throw std::invalid_argument("SoilTray: the pours of one tray must share the patch size");
+}
 
-double SoilTray::referenceHeight() const {
-  return patch_.surface_height - reliefCarveDepth(surface_.amplitude());
+double SoilTray::referenceHeight(std::size_t pour) const {
+  return pours_.at(pour).surface_height - reliefCarveDepth(surface_.amplitude());
 }
 
 SoilWindow SoilTray::makeWindow(const Eigen::Vector2d& centre, int tiles,
-                                const soil::SoilBedOptions& options) const {
+                                const soil::SoilBedOptions& options, std::size_t pour) const {
+  const SoilPatch& patch = pours_.at(pour);
   SoilWindow window;
-  const double size_x = tiles * patch_.length;
-  const double size_y = tiles * patch_.width;
+  const double size_x = tiles * patch.length;
+  const double size_y = tiles * patch.width;
   // The window's lower corner on the tile lattice, so every window shows the same tiling.
-  const double corner_x = std::round((centre.x() - 0.5 * size_x) / patch_.length) * patch_.length;
-  const double corner_y = std::round((centre.y() - 0.5 * size_y) / patch_.width) * patch_.width;
-  window.offset = Eigen::Vector3d(-corner_x, -corner_y, referenceHeight());
+  const double corner_x = std::round((centre.x() - 0.5 * size_x) / patch.length) * patch.length;
+  const double corner_y = std::round((centre.y() - 0.5 * size_y) / patch.width) * patch.width;
+  window.offset = Eigen::Vector3d(-corner_x, -corner_y, referenceHeight(pour));
   window.centre = Eigen::Vector2d(corner_x + 0.5 * size_x, corner_y + 0.5 * size_y);
   window.half_size = 0.5 * std::min(size_x, size_y);
 
@@ -71,11 +79,11 @@ SoilWindow SoilTray::makeWindow(const Eigen::Vector2d& centre, int tiles,
   domain.gravity = gravity_;
   window.bed = std::make_unique<soil::SoilBed>(soil_, domain, options);
 
-  const double carve_base = patch_.surface_height - reliefCarveDepth(surface_.amplitude());
+  const double carve_base = patch.surface_height - reliefCarveDepth(surface_.amplitude());
   for (int tile_x = 0; tile_x < tiles; ++tile_x) {
     for (int tile_y = 0; tile_y < tiles; ++tile_y) {
-      const Eigen::Vector3d shift(tile_x * patch_.length, tile_y * patch_.width, 0.0);
-      for (const auto& particle : patch_.snapshot.particles) {
+      const Eigen::Vector3d shift(tile_x * patch.length, tile_y * patch.width, 0.0);
+      for (const auto& particle : patch.snapshot.particles) {
         const Eigen::Vector3d position = particle.state.position + shift;
         if (surface_.amplitude() > 0.0) {
           const double tray_x = position.x() - window.offset.x();

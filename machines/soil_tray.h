@@ -70,25 +70,29 @@ struct SoilWindow {
 
 class SoilTray {
 public:
-  SoilTray(const soil::SoilBedSettings& soil, SoilPatch patch, Eigen::Vector3d gravity,
+  // `pours`: one or more settled patches of the same soil and size, each another arrangement
+  // of grains (another random pour). A window tiles one of them.
+  SoilTray(const soil::SoilBedSettings& soil, std::vector<SoilPatch> pours, Eigen::Vector3d gravity,
            RandomSurface surface);
 
-  // A window of `tiles` x `tiles` patches around the tile lattice point nearest `centre`
-  // (tray frame x, y), with the tray's gravity and relief. The window starts from the
-  // settled patch: contact histories are not carried over (at the patch's last state every
-  // contact sits at its largest overlap, where the EEPA virgin and unloading branches give
-  // the same force, so the bed does not jump).
+  // A window of `tiles` x `tiles` copies of pour `pour` around the tile lattice point nearest
+  // `centre` (tray frame x, y), with the tray's gravity and relief. The window starts from
+  // the settled patch: contact histories are not carried over (at the patch's last state
+  // every contact sits at its largest overlap, where the EEPA virgin and unloading branches
+  // give the same force, so the bed does not jump).
   SoilWindow makeWindow(const Eigen::Vector2d& centre, int tiles,
-                        const soil::SoilBedOptions& options) const;
+                        const soil::SoilBedOptions& options, std::size_t pour = 0) const;
 
-  const SoilPatch& patch() const { return patch_; }
+  std::size_t pourCount() const { return pours_.size(); }
+  const SoilPatch& pour(std::size_t index) const { return pours_.at(index); }
   const Eigen::Vector3d& gravity() const { return gravity_; }
-  // Bed z of the tray's z = 0 in every window (the nominal surface, lowered by carving).
-  double referenceHeight() const;
+  // Bed z of the tray's z = 0 in every window of pour `pour` (its nominal surface, lowered by
+  // carving).
+  double referenceHeight(std::size_t pour = 0) const;
 
 private:
   soil::SoilBedSettings soil_;
-  SoilPatch patch_;
+  std::vector<SoilPatch> pours_;
   Eigen::Vector3d gravity_;
   RandomSurface surface_;
 };

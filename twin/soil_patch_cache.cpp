@@ -21,16 +21,17 @@ std::filesystem::path defaultCacheFolder() {
 
 namespace {
 
-soil::BedBuildRequest patchRequest(double depth, double patch_size) {
+soil::BedBuildRequest patchRequest(const SoilPatchSpec& spec) {
   soil::BedBuildRequest request;
-  request.domain.length = patch_size;
-  request.domain.width = patch_size;
+  request.domain.length = spec.size;
+  request.domain.width = spec.size;
   request.domain.periodic_x = true;
   request.domain.periodic_y = true;
-  request.depth = depth;
-  // One fixed patch for every run: the tray's soil does not change with the run's seed, and
-  // the cache can be shared. Runs differ in the seeds they drop and where they land.
-  request.seed = 1;
+  request.depth = spec.depth;
+  // The pour seed is the layout's (tray.patch_pour_seed), not the run's: a run's random seed
+  // changes the seeds it drops and where they land, never the soil, so the cache is shared
+  // between runs and a replicate over run seeds stays on one arrangement of grains.
+  request.seed = spec.pour_seed;
   // Grains dropped from the top of the pouring lattice already hit at ~0.8 m/s; a push on top
   // of that drives soft-soil overlaps past the bed's health limit.
   request.pour_speed = 0.0;
@@ -40,25 +41,24 @@ soil::BedBuildRequest patchRequest(double depth, double patch_size) {
 } // namespace
 
 std::filesystem::path soilPatchFile(const std::filesystem::path& cache_folder,
-                                    const soil::SoilBedSettings& soil, double depth,
-                                    double patch_size) {
+                                    const soil::SoilBedSettings& soil, const SoilPatchSpec& spec) {
   // The hash does not depend on the thread count: a settled bed is the same bit for bit on
   // any number of threads (soil/bed/soil_bed.h).
-  return cache_folder / fmt::format("soil_patch_{:016x}.bed",
-                                    soil::bedParameterHash(soil, patchRequest(depth, patch_size),
-                                                           soil::SoilBedOptions{}));
+  return cache_folder /
+         fmt::format("soil_patch_{:016x}.bed",
+                     soil::bedParameterHash(soil, patchRequest(spec), soil::SoilBedOptions{}));
 }
 
-machines::SoilPatch settledSoilPatch(const soil::SoilBedSettings& soil, double depth,
-                                     double patch_size, const std::filesystem::path& cache_folder,
-                                     int threads, spdlog::logger& logger) {
-  const soil::BedBuildRequest request = patchRequest(depth, patch_size);
+machines::SoilPatch settledSoilPatch(const soil::SoilBedSettings& soil, const SoilPatchSpec& spec,
+                                     const std::filesystem::path& cache_folder, int threads,
+                                     spdlog::logger& logger) {
+  const soil::BedBuildRequest request = patchRequest(spec);
   soil::SoilBedOptions options;
   options.threads = threads;
   std::filesystem::create_directories(cache_folder);
-  const std::filesystem::path file = soilPatchFile(cache_folder, soil, depth, patch_size);
-  logger.info("soil patch {:.0f} x {:.0f} x {:.1f} mm: {}", patch_size * 1e3, patch_size * 1e3,
-              depth * 1e3, file.string());
+  const std::filesystem::path file = soilPatchFile(cache_folder, soil, spec);
+  logger.info("soil patch {:.0f} x {:.0f} x {:.1f} mm, pour seed {}: {}", spec.size * 1e3,
+              spec.size * 1e3, spec.depth * 1e3, spec.pour_seed, file.string());
   soil::CachedBed cached = soil::loadOrBuildSettledBed(
       file, soil, request, options, [&logger](double time, double kinetic_energy) {
         logger.trace("settling the soil patch: t = {:.3f} s, kinetic energy {:.2e} J/particle",
@@ -67,8 +67,8 @@ machines::SoilPatch settledSoilPatch(const soil::SoilBedSettings& soil, double d
   logger.info("soil patch: {} ({} particles)", cached.reason, cached.bed.particleCount());
   machines::SoilPatch patch;
   patch.snapshot = cached.bed.snapshot();
-  patch.length = patch_size;
-  patch.width = patch_size;
+  patch.length = spec.size;
+  patch.width = spec.size;
   // The nominal surface: the 98 % height of the particle centres plus a radius (the top of
   // the highest layer that covers the surface; the rest are loose grains on top).
   std::vector<double> heights;
@@ -88,14 +88,12 @@ PatchProvider cachedSoilPatches(std::filesystem::path cache_folder, int threads,
                                               std::make_shared<spdlog::sinks::null_sink_mt>());
   auto mutex = std::make_shared<std::mutex>();
   auto patches = std::make_shared<std::map<std::filesystem::path, machines::SoilPatch>>();
-  return [=](const soil::SoilBedSettings& soil, double depth, double patch_size) {
+  return [=](const soil::SoilBedSettings& soil, const SoilPatchSpec& spec) {
     const std::lock_guard lock(*mutex);
-    const std::filesystem::path file = soilPatchFile(cache_folder, soil, depth, patch_size);
+    const std::filesystem::path file = soilPatchFile(cache_folder, soil, spec);
     auto found = patches->find(file);
     if (found == patches->end())
-      found = patches
-                  ->emplace(file, settledSoilPatch(soil, depth, patch_size, cache_folder, threads,
-                                                   *logger))
+      found = patches->emplace(file, settledSoilPatch(soil, spec, cache_folder, threads, *logger))
                   .first;
     return found->second;
   };

@@ -202,13 +202,19 @@ private:
     // plain patch, a 1.5 mm relief left half a grain above the floor there and the seed
     // pressed grains into it (overlap health error).
     const double relief_allowance = rough ? machines::reliefCarveDepth(roughness.amplitude) : 0.0;
-    const machines::SoilPatch patch = patch_provider(
-        layout_.soil, layout_.tray.depth + relief_allowance, layout_.tray.patch_size);
+    // Seed i lands on pour i mod patch_pours (openWindow): with several pours a run's figures
+    // average over arrangements of grains instead of holding for one.
+    std::vector<machines::SoilPatch> pours;
+    for (int pour = 0; pour < layout_.tray.patch_pours; ++pour)
+      pours.push_back(patch_provider(
+          layout_.soil,
+          SoilPatchSpec{layout_.tray.depth + relief_allowance, layout_.tray.patch_size,
+                        static_cast<std::uint32_t>(layout_.tray.patch_pour_seed + pour)}));
     machines::RandomSurface relief;
     if (rough)
       relief = machines::RandomSurface(roughness.amplitude, roughness.correlation_length,
                                        options_.seed ^ 0x5eed50115eedULL);
-    tray_.emplace(layout_.soil, patch, gravity_, relief);
+    tray_.emplace(layout_.soil, std::move(pours), gravity_, relief);
     soil::SoilBedOptions probe_options;
     probe_options.threads = 1;
     dem_step_ = soil::SoilBed(layout_.soil, soil::BedDomain{}, probe_options).timeStep();
@@ -379,7 +385,9 @@ private:
   void openWindow(TrackedSeed& seed, const machines::RigidBodyState& state) {
     soil::SoilBedOptions options;
     options.threads = options_.threads;
-    seed.window = tray_->makeWindow(state.position.head<2>(), layout_.tray.window_tiles, options);
+    const std::size_t pour = static_cast<std::size_t>(seed.outcome.seed_id) % tray_->pourCount();
+    seed.window =
+        tray_->makeWindow(state.position.head<2>(), layout_.tray.window_tiles, options, pour);
     carveSeedFootprint(seed, state);
     seed.window->bed->setActiveRegion(layout_.soil.active_radius_seed_diameters * 2.0 *
                                       seed.body.equivalent_radius);

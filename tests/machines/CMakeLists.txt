@@ -5,6 +5,7 @@ add_executable(machines_tests
   metering_wheel_test.cpp
   guard_edge_roll_test.cpp
   rigid_world_test.cpp
+  soil_tray_test.cpp
 )
 target_link_libraries(machines_tests PRIVATE seedtwin::machines GTest::gtest_main seedtwin_warnings)
 gtest_discover_tests(machines_tests DISCOVERY_TIMEOUT 60)

@@ -13,7 +13,7 @@ namespace seedtwin::testing {
 namespace {
 
 PatchProvider noPatches() {
-  return [](const soil::SoilBedSettings&, double, double) -> machines::SoilPatch {
+  return [](const soil::SoilBedSettings&, const SoilPatchSpec&) -> machines::SoilPatch {
     ADD_FAILURE() << "the rigid soil built a DEM patch";
     return {};
   };

@@ -3,6 +3,7 @@
 
 #include "twin/soil_patch_cache.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -23,8 +24,9 @@ std::filesystem::path freshFolder(const std::string& name) {
 TEST(SoilPatchCache, EverySettingThatShapesTheBedNamesItsOwnFile) {
   const std::filesystem::path folder = "cache";
   const soil::SoilBedSettings base;
-  const std::filesystem::path file = soilPatchFile(folder, base, 8e-3, 0.04);
-  EXPECT_EQ(file, soilPatchFile(folder, base, 8e-3, 0.04));
+  const SoilPatchSpec spec{8e-3, 0.04, 1};
+  const std::filesystem::path file = soilPatchFile(folder, base, spec);
+  EXPECT_EQ(file, soilPatchFile(folder, base, spec));
   EXPECT_EQ(file.parent_path(), folder);
 
   soil::SoilBedSettings friction = base;
@@ -36,9 +38,10 @@ TEST(SoilPatchCache, EverySettingThatShapesTheBedNamesItsOwnFile) {
   soil::SoilBedSettings rolling = base;
   rolling.soil_soil.rolling_friction *= 1.1;
   for (const soil::SoilBedSettings& changed : {friction, density, adhesion, rolling})
-    EXPECT_NE(soilPatchFile(folder, changed, 8e-3, 0.04), file);
-  EXPECT_NE(soilPatchFile(folder, base, 6e-3, 0.04), file);
-  EXPECT_NE(soilPatchFile(folder, base, 8e-3, 0.03), file);
+    EXPECT_NE(soilPatchFile(folder, changed, spec), file);
+  EXPECT_NE(soilPatchFile(folder, base, SoilPatchSpec{6e-3, 0.04, 1}), file);
+  EXPECT_NE(soilPatchFile(folder, base, SoilPatchSpec{8e-3, 0.03, 1}), file);
+  EXPECT_NE(soilPatchFile(folder, base, SoilPatchSpec{8e-3, 0.04, 2}), file);
 }
 
 TEST(SoilPatchCache, AProviderSettlesEachPatchOnceAndKeepsItInMemory) {
@@ -47,8 +50,9 @@ TEST(SoilPatchCache, AProviderSettlesEachPatchOnceAndKeepsItInMemory) {
   const soil::SoilBedSettings soil;
   const double depth = 2.5e-3;
   const double size = 5e-3;
-  const machines::SoilPatch first = patches(soil, depth, size);
-  const std::filesystem::path file = soilPatchFile(folder, soil, depth, size);
+  const SoilPatchSpec spec{depth, size, 1};
+  const machines::SoilPatch first = patches(soil, spec);
+  const std::filesystem::path file = soilPatchFile(folder, soil, spec);
   ASSERT_TRUE(std::filesystem::exists(file));
   ASSERT_FALSE(first.snapshot.particles.empty());
   EXPECT_DOUBLE_EQ(first.length, size);
@@ -57,7 +61,7 @@ TEST(SoilPatchCache, AProviderSettlesEachPatchOnceAndKeepsItInMemory) {
 
   // Without its file the same patch still comes back, from memory, bit for bit.
   std::filesystem::remove(file);
-  const machines::SoilPatch again = patches(soil, depth, size);
+  const machines::SoilPatch again = patches(soil, spec);
   EXPECT_FALSE(std::filesystem::exists(file));
   ASSERT_EQ(again.snapshot.particles.size(), first.snapshot.particles.size());
   for (std::size_t i = 0; i < first.snapshot.particles.size(); ++i)
@@ -67,8 +71,21 @@ TEST(SoilPatchCache, AProviderSettlesEachPatchOnceAndKeepsItInMemory) {
   // Another soil is another patch, settled and saved under its own name.
   soil::SoilBedSettings other = soil;
   other.soil_soil.sliding_friction *= 1.1;
-  patches(other, depth, size);
-  EXPECT_TRUE(std::filesystem::exists(soilPatchFile(folder, other, depth, size)));
+  patches(other, spec);
+  EXPECT_TRUE(std::filesystem::exists(soilPatchFile(folder, other, spec)));
+
+  // Another pour seed is another arrangement of the same soil: a surface at the requested
+  // depth within a grain, but grains in other places.
+  const SoilPatchSpec second_pour{depth, size, 2};
+  const machines::SoilPatch poured_again = patches(soil, second_pour);
+  EXPECT_TRUE(std::filesystem::exists(soilPatchFile(folder, soil, second_pour)));
+  ASSERT_FALSE(poured_again.snapshot.particles.empty());
+  EXPECT_NEAR(poured_again.surface_height, first.surface_height, soil.particle_diameter);
+  EXPECT_NE(poured_again.snapshot.particles.front().state.position,
+            first.snapshot.particles.front().state.position);
+  std::printf("pour 1: %zu grains, surface %.3f mm; pour 2: %zu grains, surface %.3f mm\n",
+              first.snapshot.particles.size(), first.surface_height * 1e3,
+              poured_again.snapshot.particles.size(), poured_again.surface_height * 1e3);
   std::filesystem::remove_all(folder.parent_path());
 }
 

@@ -137,6 +137,13 @@ void describeMachineKeys(SectionBuilder<Layout, Layout>& root) {
               closed(-45, 45), "Inclination across travel, positive with the +y side up.")
       .number("patch_size_mm", &SoilTraySettings::patch_size, units::millimetre, greaterThan(0),
               "Side of the settled periodic soil patch the tray is tiled with.")
+      .integer("patch_pour_seed", &SoilTraySettings::patch_pour_seed, atLeast(1),
+               "Seed of the random pour that settles the patch: another value is another "
+               "arrangement of the same soil's grains, to average a figure over.")
+      .integer("patch_pours", &SoilTraySettings::patch_pours, closed(1, 64),
+               "Number of pours the seeds' soil is drawn from: seed i lands on the pour of "
+               "seed patch_pour_seed + (i mod patch_pours), so a run's figures average over "
+               "that many arrangements of grains (each pour is settled once and cached).")
       .integer("window_tiles", &SoilTraySettings::window_tiles, closed(1, 16),
                "A seed near the soil gets a window of this many patches per side.");
   tray.section("rigid", &SoilTraySettings::rigid,
