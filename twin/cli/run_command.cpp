@@ -77,7 +77,7 @@ int runStrip(const RunOptions& options, CommandContext& context) {
   };
   const StripRunResult result =
       runStripTwin(layout, experiment.species(), patches, progress.options, snapshots);
-  progress.finish(result.statistics, layout.run.time_limit);
+  progress.finish(result.statistics);
   if (layout.output.vtk_interval > 0.0) {
     seed_snapshots.finish();
     soil_snapshots.finish();

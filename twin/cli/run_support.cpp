@@ -31,10 +31,10 @@ TwinProgress twinProgress(const CommandContext& context, std::uint64_t seed) {
   return progress;
 }
 
-void TwinProgress::finish(const StripRunStatistics& statistics, double end_time) const {
+void TwinProgress::finish(const StripRunStatistics& statistics) const {
   if (*reporter)
     (*reporter)->finish({.simulated_time = statistics.simulated_time,
-                         .end_time = end_time,
+                         .end_time = statistics.simulated_time,
                          .steps = statistics.steps,
                          .active_particles = 0});
 }

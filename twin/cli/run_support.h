@@ -30,7 +30,9 @@ PatchProvider cachedPatches(const RunOptions& options, CommandContext& context);
 struct TwinProgress {
   TwinRunOptions options;
   std::shared_ptr<std::optional<ProgressReporter>> reporter;
-  void finish(const StripRunStatistics& statistics, double end_time) const;
+  // The last line: the run has ended, so it stands at its own end (ETA 0), not at the
+  // time limit it stopped short of.
+  void finish(const StripRunStatistics& statistics) const;
 };
 TwinProgress twinProgress(const CommandContext& context, std::uint64_t seed);
 

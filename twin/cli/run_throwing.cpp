@@ -81,7 +81,7 @@ int runThrowing(const RunOptions& options, CommandContext& context) {
         twinProgress(context, runs.size() > 1 ? runs[i].seed : context.seed);
     const ThrowingRun result =
         runThrowingTest(layout, experiments[i].species(), patches, progress.options);
-    progress.finish(result.statistics, layout.run.time_limit);
+    progress.finish(result.statistics);
     csv += throwsCsvRows(variety, result);
     wall_seconds += result.statistics.wall_seconds;
     const ConditionSummary summary = summariseCondition(result);
