@@ -3,6 +3,8 @@
 
 #include "twin/soil_patch_cache.h"
 
+#include "twin_fixture.h"
+
 #include <cstdio>
 #include <filesystem>
 #include <gtest/gtest.h>
@@ -87,6 +89,31 @@ TEST(SoilPatchCache, AProviderSettlesEachPatchOnceAndKeepsItInMemory) {
               first.snapshot.particles.size(), first.surface_height * 1e3,
               poured_again.snapshot.particles.size(), poured_again.surface_height * 1e3);
   std::filesystem::remove_all(folder.parent_path());
+}
+
+// A run asks for patch_pours pours from patch_pour_seed on, each of the tray's depth and the
+// layout's patch size (seed i then lands on pour i mod patch_pours, machines/soil_tray.h).
+TEST(SoilPatchCache, ARunAsksForEachPourOfItsLayoutOnce) {
+  std::vector<SoilPatchSpec> asked;
+  const PatchProvider recording = [&asked](const soil::SoilBedSettings&,
+                                           const SoilPatchSpec& spec) {
+    asked.push_back(spec);
+    machines::SoilPatch patch;
+    patch.length = spec.size;
+    patch.width = spec.size;
+    patch.surface_height = spec.depth;
+    return patch;
+  };
+  const StripExperiment experiment = testing::benchExperiment(
+      {"tray.patch_pour_seed=7", "tray.patch_pours=3", "tray.patch_size_mm=12"});
+  runTwin(experiment.layout.bound.settings, experiment.species(), {}, recording,
+          {.threads = 1, .seed = 1, .progress = {}});
+  ASSERT_EQ(asked.size(), 3u);
+  for (std::size_t pour = 0; pour < asked.size(); ++pour) {
+    EXPECT_EQ(asked[pour].pour_seed, 7u + pour);
+    EXPECT_DOUBLE_EQ(asked[pour].depth, 8e-3);
+    EXPECT_DOUBLE_EQ(asked[pour].size, 12e-3);
+  }
 }
 
 } // namespace
