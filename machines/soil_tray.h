@@ -84,7 +84,6 @@ public:
                         const soil::SoilBedOptions& options, std::size_t pour = 0) const;
 
   std::size_t pourCount() const { return pours_.size(); }
-  const SoilPatch& pour(std::size_t index) const { return pours_.at(index); }
   const Eigen::Vector3d& gravity() const { return gravity_; }
   // Bed z of the tray's z = 0 in every window of pour `pour` (its nominal surface, lowered by
   // carving).
