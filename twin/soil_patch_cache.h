@@ -18,10 +18,12 @@ namespace seedtwin {
 // differs several fold between them (docs/soil.md, "The settled patch decides more than the
 // active region"), so figures that should hold for the soil, not for one arrangement, are
 // averaged over pour seeds (tray.patch_pour_seed).
+// No defaults for depth and size: they come from the layout (tray.depth_mm,
+// tray.patch_size_mm), so the tray's defaults are not kept twice.
 struct SoilPatchSpec {
-  double depth = 0.008; // m
-  double size = 0.016;  // m
-  std::uint32_t pour_seed = 1;
+  double depth = 0.0;          // m
+  double size = 0.0;           // m, side of the square periodic patch
+  std::uint32_t pour_seed = 1; // tray.patch_pour_seed
 };
 
 // How the twin obtains a settled soil patch.

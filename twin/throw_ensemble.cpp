@@ -16,9 +16,11 @@ PlannedSeed ensembleThrow(int throw_index) {
   std::mt19937_64 random(5);
   PlannedSeed seed;
   seed.release.time = 0.0;
+  // Released 150 mm above the tray at x = 250 mm (m) with 0.3 m/s along
+  // travel: an oblique landing, so the seed rolls (docs/soil.md, "Active window").
   seed.release.position =
       Eigen::Vector3d(0.25 + kShiftAlongTravel * throw_index, kShiftAcross * throw_index, 0.15);
-  seed.release.velocity.x() = 0.3;
+  seed.release.velocity.x() = 0.3; // m/s
   seed.orientation = seeds::impactOrientation(seeds::ImpactOrientation::Horizontal, random);
   return seed;
 }
