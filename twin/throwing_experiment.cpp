@@ -104,17 +104,35 @@ ThrowingRun runThrowingTest(const Layout& layout, const SeedSpecies& species,
   return run;
 }
 
-std::string throwsCsvHeader() {
-  return "variety,height_mm,inclination_deg,orientation,replicate,bounce_mm,roll_mm\n";
+std::string throwsCsvHeader(const std::vector<std::string>& point_keys) {
+  std::string header = "variety,height_mm,inclination_deg,orientation,replicate,bounce_mm,roll_mm";
+  for (const std::string& key : point_keys)
+    header += "," + key;
+  return header + "\n";
 }
 
-std::string throwsCsvRows(const std::string& variety, const ThrowingRun& run) {
+std::string throwsCsvRows(const std::string& variety, const ThrowingRun& run,
+                          const std::vector<std::string>& point_values) {
+  std::string point_cells;
+  for (const std::string& value : point_values)
+    point_cells += "," + value;
   std::string rows;
   for (const ThrowRecord& record : run.throws)
-    rows += fmt::format("{},{:g},{:g},{},{},{:.4f},{:.4f}\n", variety, record.height * 1e3,
+    rows += fmt::format("{},{:g},{:g},{},{},{:.4f},{:.4f}{}\n", variety, record.height * 1e3,
                         toDegrees(record.inclination), orientationName(record.orientation),
-                        record.replicate, record.bounce * 1e3, record.roll * 1e3);
+                        record.replicate, record.bounce * 1e3, record.roll * 1e3, point_cells);
   return rows;
+}
+
+std::vector<std::string> throwsCsvPointKeys(const std::vector<std::string>& grid_keys) {
+  // The layout keys behind throws.csv's own condition columns.
+  static const std::vector<std::string> shown{"seeds.variety", "throwing.height_mm",
+                                              "throwing.inclination_deg", "throwing.orientation"};
+  std::vector<std::string> keys;
+  for (const std::string& key : grid_keys)
+    if (std::find(shown.begin(), shown.end(), key) == shown.end())
+      keys.push_back(key);
+  return keys;
 }
 
 } // namespace seedtwin

@@ -41,8 +41,15 @@ ThrowingRun runThrowingTest(const Layout& layout, const SeedSpecies& species,
                             const PatchProvider& patch_provider, const TwinRunOptions& options);
 
 // throws.csv: the header, and the rows of one run (mm and degrees, as the paper prints them).
-std::string throwsCsvHeader();
-std::string throwsCsvRows(const std::string& variety, const ThrowingRun& run);
+// A grid over layout keys that are not among the paper's columns (say
+// soil.material.shear_modulus_pa) adds one column per such key after roll_mm, named by the key
+// and holding the point's value as given, so the rows of different points stay apart.
+std::string throwsCsvHeader(const std::vector<std::string>& point_keys = {});
+std::string throwsCsvRows(const std::string& variety, const ThrowingRun& run,
+                          const std::vector<std::string>& point_values = {});
+
+// The keys of a throwing grid that throws.csv's own columns do not already show.
+std::vector<std::string> throwsCsvPointKeys(const std::vector<std::string>& grid_keys);
 
 std::string orientationName(seeds::ImpactOrientation orientation);
 

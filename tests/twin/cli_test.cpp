@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gmock/gmock.h>
+#include <map>
 #include <sstream>
 
 namespace seedtwin {
@@ -74,6 +75,42 @@ TEST(Cli, ThrowingTestGridChecksEveryPointBeforeDroppingAnything) {
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_THAT(result.err, HasSubstr("throwing.height_mm"));
   EXPECT_FALSE(std::filesystem::exists(out)) << "no partial throws.csv";
+}
+
+TEST(Cli, ThrowingTestGridOverAnotherKeyKeepsItsPointsApartInThrowsCsv) {
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / "seedtwin-cli-throw-grid-key";
+  std::filesystem::remove_all(out);
+  // On the rigid soil, the seed-soil rolling friction is a rolling resistance: a seed dropped
+  // onto 15 degrees rolls further with the smaller one.
+  const auto result = runCommand(seedtwinCommand(
+      "-q run configs/throwing_test.yaml --set tray.soil_model=rigid --set throwing.replicates=2 "
+      "--set throwing.inclination_deg=15 --set run.time_limit_s=2 --grid "
+      "tray.rigid.rolling_friction=0.05,0.6 --grid throwing.height_mm=100 --out " +
+      out.string()));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  std::ifstream csv(out / "throws.csv");
+  std::string header;
+  std::getline(csv, header);
+  // The height has its own column; the rolling friction gets one named by its key.
+  EXPECT_EQ(header, "variety,height_mm,inclination_deg,orientation,replicate,bounce_mm,roll_mm,"
+                    "tray.rigid.rolling_friction");
+  std::map<std::string, std::vector<double>> rolls;
+  for (std::string line; std::getline(csv, line);) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');)
+      cells.push_back(cell);
+    ASSERT_EQ(cells.size(), 8u) << line;
+    EXPECT_EQ(cells[1], "100");
+    rolls[cells[7]].push_back(std::stod(cells[6]));
+  }
+  ASSERT_EQ(rolls.size(), 2u);
+  ASSERT_EQ(rolls["0.05"].size(), 2u);
+  ASSERT_EQ(rolls["0.6"].size(), 2u);
+  for (int replicate = 0; replicate < 2; ++replicate)
+    EXPECT_GT(rolls["0.05"][replicate], rolls["0.6"][replicate]) << "replicate " << replicate;
+  std::filesystem::remove_all(out);
 }
 
 TEST(Cli, ThrowingTestNamesTheDropsThatDidNotComeToRest) {

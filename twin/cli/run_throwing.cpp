@@ -55,6 +55,17 @@ std::string pointText(const sweep::SweepRun& run) {
   return text.empty() ? "the layout as given" : text;
 }
 
+// The point's values of `keys`, as the grid gave them.
+std::vector<std::string> pointValues(const sweep::SweepRun& run,
+                                     const std::vector<std::string>& keys) {
+  std::vector<std::string> values;
+  for (const std::string& key : keys)
+    for (const auto& [point_key, value] : run.point)
+      if (point_key == key)
+        values.push_back(value);
+  return values;
+}
+
 } // namespace
 
 int runThrowing(const RunOptions& options, CommandContext& context) {
@@ -69,7 +80,11 @@ int runThrowing(const RunOptions& options, CommandContext& context) {
     experiments.push_back(loadStripExperiment(options.layout.config, overrides));
   }
   const PatchProvider patches = cachedPatches(options, context);
-  std::string csv = throwsCsvHeader();
+  std::vector<std::string> grid_keys;
+  for (const auto& [key, value] : runs.front().point)
+    grid_keys.push_back(key);
+  const std::vector<std::string> point_keys = throwsCsvPointKeys(grid_keys);
+  std::string csv = throwsCsvHeader(point_keys);
   double wall_seconds = 0.0;
   for (size_t i = 0; i < runs.size(); ++i) {
     const Layout& layout = experiments[i].layout.bound.settings;
@@ -82,7 +97,7 @@ int runThrowing(const RunOptions& options, CommandContext& context) {
     const ThrowingRun result =
         runThrowingTest(layout, experiments[i].species(), patches, progress.options);
     progress.finish(result.statistics);
-    csv += throwsCsvRows(variety, result);
+    csv += throwsCsvRows(variety, result, pointValues(runs[i], point_keys));
     wall_seconds += result.statistics.wall_seconds;
     const ConditionSummary summary = summariseCondition(result);
     std::cout << fmt::format(
