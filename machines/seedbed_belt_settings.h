@@ -40,9 +40,23 @@ struct RigidSoilContact {
   double rolling_friction = 0.3; // mu_r of the constant-torque law, 1
 };
 
+// The DEM bed's surface relief (machines/soil_tray.h, RandomSurface): a poured bed of grains
+// is flat-topped, the tray's tilled soil is not. Its millimetre valleys and ridges are what
+// stop a seed rolling down 15 degrees after some tens of mm as in the paper's throwing test
+// (section 5.2: SN42 43.16 mm), where the seed's own rolling friction (Table 9: 0.011) does
+// not; the amplitude is calibrated there (docs/diagnosis.md, "One relief for both
+// inclinations"). Only the DEM soil reads it: the rigid soil's coefficients (RigidSoilContact)
+// are fitted to the paper's drops as a whole and so stand for the surface, relief included.
+// The soil_roughness effect adds an independent relief on top of this one.
+struct SurfaceRelief {
+  double amplitude = 0.0;            // m, RMS height; 0 = the pour's flat top
+  double correlation_length = 0.005; // m
+};
+
 struct SoilTraySettings {
   SoilModel soil_model = SoilModel::Dem;
   RigidSoilContact rigid;
+  SurfaceRelief relief;
   double length = 0.5;             // m, along travel
   double width = 0.5;              // m, across travel
   double depth = 0.008;            // m, soil depth

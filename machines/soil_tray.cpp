@@ -21,26 +21,44 @@ Eigen::Vector3d trayGravity(const SoilTraySettings& tray, const EffectsSettings&
 }
 
 RandomSurface::RandomSurface(double amplitude, double correlation_length, std::uint64_t seed,
-                             int modes)
-    : amplitude_(amplitude) {
+                             int modes) {
+  Field field{.amplitude = amplitude, .modes = {}};
   std::mt19937_64 engine(seed);
   std::normal_distribution<double> wave_number(0.0, std::sqrt(2.0) / correlation_length);
   std::uniform_real_distribution<double> phase(0.0, 2.0 * std::numbers::pi);
-  modes_.reserve(static_cast<size_t>(modes));
+  field.modes.reserve(static_cast<size_t>(modes));
   for (int mode = 0; mode < modes; ++mode) {
     const double k_x = wave_number(engine);
     const double k_y = wave_number(engine);
-    modes_.emplace_back(k_x, k_y, phase(engine));
+    field.modes.emplace_back(k_x, k_y, phase(engine));
   }
+  if (!field.modes.empty())
+    fields_.push_back(std::move(field));
+}
+
+RandomSurface& RandomSurface::add(const RandomSurface& other) {
+  fields_.insert(fields_.end(), other.fields_.begin(), other.fields_.end());
+  return *this;
 }
 
 double RandomSurface::height(double x, double y) const {
-  if (modes_.empty())
-    return 0.0;
-  double sum = 0.0;
-  for (const Eigen::Vector3d& mode : modes_)
-    sum += std::cos(mode.x() * x + mode.y() * y + mode.z());
-  return amplitude_ * std::sqrt(2.0 / static_cast<double>(modes_.size())) * sum;
+  double height = 0.0;
+  for (const Field& field : fields_) {
+    double sum = 0.0;
+    for (const Eigen::Vector3d& mode : field.modes)
+      sum += std::cos(mode.x() * x + mode.y() * y + mode.z());
+    height += field.amplitude * std::sqrt(2.0 / static_cast<double>(field.modes.size())) * sum;
+  }
+  return height;
+}
+
+double RandomSurface::amplitude() const {
+  if (fields_.size() == 1)
+    return fields_.front().amplitude;
+  double variance = 0.0;
+  for (const Field& field : fields_)
+    variance += field.amplitude * field.amplitude;
+  return std::sqrt(variance);
 }
 
 SoilTray::SoilTray(const soil::SoilBedSettings& soil, std::vector<SoilPatch> pours,

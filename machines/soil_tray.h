@@ -43,12 +43,18 @@ class RandomSurface {
 public:
   RandomSurface() = default; // flat
   RandomSurface(double amplitude, double correlation_length, std::uint64_t seed, int modes = 64);
+  // Adds an independent relief: the heights add, so the RMS amplitudes add in quadrature.
+  // Adding to a flat surface gives `other` exactly.
+  RandomSurface& add(const RandomSurface& other);
   double height(double x, double y) const; // m
-  double amplitude() const { return amplitude_; }
+  double amplitude() const;                // m, RMS
 
 private:
-  double amplitude_ = 0.0;
-  std::vector<Eigen::Vector3d> modes_; // (k_x, k_y, phase)
+  struct Field {
+    double amplitude = 0.0;
+    std::vector<Eigen::Vector3d> modes; // (k_x, k_y, phase)
+  };
+  std::vector<Field> fields_;
 };
 
 // A settled periodic patch of soil: the tile of the tray.

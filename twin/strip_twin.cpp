@@ -27,6 +27,10 @@ namespace seedtwin {
 
 namespace {
 
+// Salts of the random streams the soil reliefs draw from (the run's seed xor these).
+constexpr std::uint64_t kFirstReliefStream = 0x5eed50115eedULL;
+constexpr std::uint64_t kSecondReliefStream = 0x7111ed5011ULL;
+
 using Eigen::Quaterniond;
 using Eigen::Vector2d;
 using Eigen::Vector3d;
@@ -194,14 +198,14 @@ private:
     }
     // The tray floor under the soil: a seed reaching it fell through the bed (health check).
     world_.addStaticPlane({0, 0, 1}, -layout_.tray.depth, materials_.surface);
-    const machines::SoilRoughnessEffect& roughness = layout_.effects.soil_roughness;
-    const bool rough = roughness.enabled && roughness.amplitude > 0.0;
+    const machines::RandomSurface relief = demSurfaceRelief();
+    const bool rough = relief.amplitude() > 0.0;
     // The relief is carved from below the patch's surface (machines::reliefCarveDepth), so a
     // rough bed is poured that much deeper: its mean surface stays tray.depth above the floor
     // and its deepest valleys (about 3 amplitudes down) keep soil under them. Carved from the
     // plain patch, a 1.5 mm relief left half a grain above the floor there and the seed
     // pressed grains into it (overlap health error).
-    const double relief_allowance = rough ? machines::reliefCarveDepth(roughness.amplitude) : 0.0;
+    const double relief_allowance = rough ? machines::reliefCarveDepth(relief.amplitude()) : 0.0;
     // Seed i lands on pour i mod patch_pours (openWindow): with several pours a run's figures
     // average over arrangements of grains instead of holding for one.
     std::vector<machines::SoilPatch> pours;
@@ -210,14 +214,29 @@ private:
           layout_.soil,
           SoilPatchSpec{layout_.tray.depth + relief_allowance, layout_.tray.patch_size,
                         static_cast<std::uint32_t>(layout_.tray.patch_pour_seed + pour)}));
-    machines::RandomSurface relief;
-    if (rough)
-      relief = machines::RandomSurface(roughness.amplitude, roughness.correlation_length,
-                                       options_.seed ^ 0x5eed50115eedULL);
     tray_.emplace(layout_.soil, std::move(pours), gravity_, relief);
     soil::SoilBedOptions probe_options;
     probe_options.threads = 1;
     dem_step_ = soil::SoilBed(layout_.soil, soil::BedDomain{}, probe_options).timeStep();
+  }
+
+  // The DEM bed's relief: the tray's own (tray.relief, the tilled surface) plus the
+  // soil_roughness effect's, two independent fields drawn from the run's seed. The first of
+  // them draws from the stream the effect always drew from, so the tray's relief of amplitude
+  // a is to the bit the effect at a (on which it was calibrated, docs/diagnosis.md) and the
+  // effect alone keeps its bits.
+  machines::RandomSurface demSurfaceRelief() const {
+    machines::RandomSurface relief;
+    const machines::SurfaceRelief& tilled = layout_.tray.relief;
+    if (tilled.amplitude > 0.0)
+      relief = machines::RandomSurface(tilled.amplitude, tilled.correlation_length,
+                                       options_.seed ^ kFirstReliefStream);
+    const machines::SoilRoughnessEffect& roughness = layout_.effects.soil_roughness;
+    if (roughness.enabled && roughness.amplitude > 0.0)
+      relief.add(machines::RandomSurface(
+          roughness.amplitude, roughness.correlation_length,
+          options_.seed ^ (tilled.amplitude > 0.0 ? kSecondReliefStream : kFirstReliefStream)));
+    return relief;
   }
 
   // The fast fidelity (twin/rigid_soil.h): the soil surface as a rigid plane, or a height
@@ -237,7 +256,7 @@ private:
       return;
     }
     const machines::RandomSurface relief(roughness.amplitude, roughness.correlation_length,
-                                         options_.seed ^ 0x5eed50115eedULL);
+                                         options_.seed ^ kFirstReliefStream);
     // Four grid points per correlation length resolve the relief's bumps.
     const double spacing = 0.25 * roughness.correlation_length;
     relief_field_ =

@@ -1,8 +1,11 @@
 // The soil tray's windows (machines/soil_tray.h): tiles of one settled pour, placed so the
-// tray frame's z = 0 is that pour's nominal surface.
+// tray frame's z = 0 is that pour's nominal surface; and its random surface relief, whose RMS
+// height is the amplitude asked for, and whose sum with an independent relief adds heights and
+// adds RMS amplitudes in quadrature.
 
 #include "machines/soil_tray.h"
 
+#include <cmath>
 #include <gtest/gtest.h>
 #include <stdexcept>
 
@@ -62,6 +65,38 @@ TEST(SoilTray, RefusesPoursOfDifferentSizesAndAnUnknownPour) {
                       RandomSurface{});
   EXPECT_THROW(tray.makeWindow(Eigen::Vector2d::Zero(), 2, soil::SoilBedOptions{}, 1),
                std::out_of_range);
+}
+
+// RMS height over a square of side `side` (m), sampled every 0.5 mm.
+double rmsHeight(const RandomSurface& surface, double side) {
+  double sum_of_squares = 0.0;
+  int samples = 0;
+  for (double x = 0.0; x < side; x += 0.5e-3)
+    for (double y = 0.0; y < side; y += 0.5e-3) {
+      sum_of_squares += std::pow(surface.height(x, y), 2);
+      ++samples;
+    }
+  return std::sqrt(sum_of_squares / samples);
+}
+
+TEST(RandomSurface, ItsRmsHeightIsTheAmplitudeAndIndependentReliefsAddInQuadrature) {
+  const RandomSurface tilled(1.0e-3, 5.0e-3, 7);
+  const RandomSurface effect(0.5e-3, 20.0e-3, 8);
+  // 0.5 m x 0.5 m holds 100 correlation lengths of the finer relief along each side.
+  EXPECT_NEAR(rmsHeight(tilled, 0.5), 1.0e-3, 0.05e-3);
+  RandomSurface both = tilled;
+  both.add(effect);
+  EXPECT_NEAR(both.amplitude(), std::sqrt(1.25) * 1e-3, 1e-15);
+  EXPECT_NEAR(rmsHeight(both, 0.5), std::sqrt(1.25) * 1e-3, 0.08e-3);
+  for (double x : {0.0, 0.0123, 0.31})
+    EXPECT_NEAR(both.height(x, 0.7 * x), tilled.height(x, 0.7 * x) + effect.height(x, 0.7 * x),
+                1e-18);
+  // Added to a flat surface, a relief is itself, to the bit.
+  RandomSurface flat;
+  flat.add(tilled);
+  EXPECT_EQ(flat.amplitude(), tilled.amplitude());
+  EXPECT_EQ(flat.height(0.0123, 0.0456), tilled.height(0.0123, 0.0456));
+  EXPECT_EQ(RandomSurface().height(0.1, 0.2), 0.0);
 }
 
 } // namespace

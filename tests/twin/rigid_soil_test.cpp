@@ -2,7 +2,9 @@
 // first impact to e^2 of its drop (a sphere, no adhesion); the lumped adhesion is the JKR
 // pull-off of one grain contact (1.0 mN for SN42 on 1 mm grains at Table 9's 0.5 J/m^2) and it
 // shortens a sliding seed's roll; a rough surface (soil_roughness) scatters seeds that a flat
-// one leaves on their line. No DEM bed is built: the patch provider must not be called.
+// one leaves on their line, while the DEM bed's own relief (tray.relief) leaves it unchanged:
+// its fitted coefficients stand for the surface. No DEM bed is built: the patch provider must not
+// be called.
 
 #include "twin/rigid_soil.h"
 #include "twin_fixture.h"
@@ -68,6 +70,14 @@ TEST(RigidSoil, RoughSurfaceScattersSeedsSideways) {
   }
   EXPECT_LT(flat_lateral, 1.0e-4);
   EXPECT_GT(rough_lateral, 4.0e-3);
+}
+
+TEST(RigidSoil, IgnoresTheDemBedsRelief) {
+  const StripRunResult flat = dropOnRigidSoil({}, 0.6);
+  const StripRunResult tilled = dropOnRigidSoil({"tray.relief.amplitude_mm=1"}, 0.6);
+  EXPECT_GT(flat.seeds.at(0).roll, 1e-3) << "the drop must roll for the comparison to mean much";
+  EXPECT_EQ(flat.seeds.at(0).final_position, tilled.seeds.at(0).final_position);
+  EXPECT_EQ(flat.seeds.at(0).roll, tilled.seeds.at(0).roll);
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 // Claim (issue "strip-width twin", acceptance): a seed thrown straight down onto flat soil
 // bounces less than 3 mm and rolls less than 15 mm (the paper measured at most 1.85 mm and
-// 5-9 mm).
+// 5-9 mm). The tray's relief (tray.relief) is carved into the grains a seed lands on, to the bit
+// as the soil_roughness effect of the same amplitude (on which it was calibrated).
 
 #include "twin_fixture.h"
 
@@ -23,6 +24,37 @@ TEST(StripTwin, SeedThrownStraightDownBarelyBouncesOrRolls) {
   EXPECT_LT(seed.roll, 15e-3) << "roll " << seed.roll * 1e3 << " mm";
   std::printf("SN42 dropped from 150 mm: bounce %.2f mm, roll %.2f mm, %.1f s wall\n",
               seed.bounce * 1e3, seed.roll * 1e3, result.statistics.wall_seconds);
+}
+
+TEST(StripTwin, TheTraysReliefIsTheSoilRoughnessEffectOfItsAmplitudeToTheBit) {
+  // A 3 mm drop lands after about 25 ms; 35 ms leave it some 10 ms in the grains.
+  const auto shortDrop = [](const std::string& relief) {
+    // A small active region is enough to show where the relief puts the seed.
+    std::vector<std::string> overrides{"run.time_limit_s=0.035", "tray.window_tiles=2",
+                                       "soil.active_radius_seed_diameters=1"};
+    if (!relief.empty())
+      overrides.push_back(relief);
+    return testing::dropSeed(overrides, 0.003, 0.0, testing::testPatches(), 2);
+  };
+  const StripRunResult flat = shortDrop("");
+  const StripRunResult tilled = shortDrop("tray.relief.amplitude_mm=1");
+  const StripRunResult effect = shortDrop("effects.soil_roughness.amplitude_mm=1");
+  for (const StripRunResult* run : {&flat, &tilled, &effect}) {
+    ASSERT_EQ(run->seeds.size(), 1u);
+    EXPECT_TRUE(run->seeds[0].impacted);
+  }
+  const SeedOutcome& on_flat = flat.seeds[0];
+  const SeedOutcome& on_relief = tilled.seeds[0];
+  // The relief carves other grains under the seed, so it comes to rest elsewhere.
+  EXPECT_GT((on_relief.final_position - on_flat.final_position).norm(), 1e-5);
+  EXPECT_EQ(on_relief.final_position, effect.seeds[0].final_position);
+  EXPECT_EQ(on_relief.impact_point, effect.seeds[0].impact_point);
+  std::printf("3 mm drop: final z %.3f mm on the flat-topped bed, %.3f mm on the 1 mm relief; "
+              "%lld soil steps, up to %zu active grains, %.1f + %.1f + %.1f s wall\n",
+              on_flat.final_position.z() * 1e3, on_relief.final_position.z() * 1e3,
+              tilled.statistics.soil_steps, tilled.statistics.active_particles_max,
+              flat.statistics.wall_seconds, tilled.statistics.wall_seconds,
+              effect.statistics.wall_seconds);
 }
 
 } // namespace

@@ -153,6 +153,14 @@ void describeMachineKeys(SectionBuilder<Layout, Layout>& root) {
               openClosed(0, 1), "Seed-soil restitution of the rigid surface.")
       .number("rolling_friction", &machines::RigidSoilContact::rolling_friction, units::none,
               atLeast(0), "Seed-soil rolling friction of the rigid surface.");
+  tray.section("relief", &SoilTraySettings::relief,
+               "The DEM soil's surface relief (tray.soil_model: dem): a Gaussian random surface "
+               "carved into the poured bed for the tilled soil's relief, calibrated on the "
+               "throwing test; the rigid soil's fitted coefficients already stand for it.")
+      .number("amplitude_mm", &machines::SurfaceRelief::amplitude, units::millimetre, atLeast(0),
+              "RMS height of the relief; 0 keeps the pour's flat top.")
+      .number("correlation_length_mm", &machines::SurfaceRelief::correlation_length,
+              units::millimetre, greaterThan(0), "Correlation length of the relief.");
 }
 
 void describeSoilKeys(SectionBuilder<Layout, Layout>& root) {
