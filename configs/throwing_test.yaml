@@ -18,3 +18,15 @@ throwing:
 
 seeds:
   variety: SN42
+
+tray:
+  # The five replicates land on five pours of the soil patch (the paper's "different bed
+  # locations"), so a condition's mean is not one arrangement of grains.
+  patch_pours: 5
+  # The tilled soil's relief, carved into the DEM bed (the rigid soil ignores it): 1 mm RMS
+  # over 5 mm keeps SN42's roll near the paper's on 0 and 15 degrees and JD17's and ZD39's on
+  # 15 degrees, where the flat-topped bed lets SN42 run away (docs/diagnosis.md, "One relief
+  # for both inclinations").
+  relief:
+    amplitude_mm: 1
+    correlation_length_mm: 5

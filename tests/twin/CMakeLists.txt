@@ -92,9 +92,9 @@ if(SEEDTWIN_BUILD_SLOW_TESTS)
   # The twin's acceptance tests on the EEPA soil bed. The straight-down drop (about 25 s) runs
   # in CI with label `slow`; the fully dynamic comparison bed and the 1-vs-2 thread soil rerun
   # take minutes each, carry label `long`, and run with `ctest --test-dir build -L long` (CI
-  # leaves them out to stay under 20 minutes; README, Status). So does the throwing test on the
-  # inclined plane (14 min; it fails today: on 15 degrees the seed rolls 508 mm and does not
-  # stop, against the paper's 43 mm), the strip-width trend per variety (about an hour each on
+  # leaves them out to stay under 20 minutes; README, Status). So does the throwing test on
+  # both planes (five drops each on the rig's relief; 44 min on 2 shared cores), the
+  # strip-width trend per variety (about an hour each on
   # 2 cores, hence the 2-hour limit) and the seed shape's direction on the grains (30-46
   # min). The settled soil patch they share is built once, by a setup test.
   add_executable(twin_physics_tests strip_twin_test.cpp)

@@ -2,7 +2,8 @@
 // dropped onto the soil barely bounce, they roll further on a plane inclined 15 degrees than
 // on a flat one (the paper: SN42 rolls 5.09 mm at 0 deg and 43.16 mm at 15 deg), and come to
 // rest. Five drops per plane, on the layout's five pours and its 1 mm RMS relief. Label `long`
-// (about 20 min on 2 threads).
+// (44 min on 2 shared cores, 21 Dec 2026: all at rest, mean roll 12.24 mm at 0 deg and 77.57
+// mm at 15 deg).
 // History: on the flat-topped bed (before tray.relief) it failed: the seed either stayed in its
 // impact crater or climbed out and ran away down 15 degrees (508 mm, not at rest after 2 s),
 // at every soil stiffness tried (docs/diagnosis.md, "The 15-degree roll on the DEM bed"). The
