@@ -8,7 +8,8 @@
 // rotating gravity into the tray frame, g_tray = R^T g, with R = R_y(along) R_x(across):
 // the leading edge up (along > 0) sends seeds towards +x, the +y side up towards -y.
 //
-// Surface relief (effect soil_roughness). A Gaussian random surface h(x, y) with RMS
+// Surface relief (tray.relief, the tilled soil, plus the soil_roughness effect on top of it;
+// twin/strip_twin.cpp). A Gaussian random surface h(x, y) with RMS
 // `amplitude` and covariance A^2 exp(-r^2 / l^2), as a sum of M random Fourier modes
 // (h = A sqrt(2/M) sum cos(k_m . r + phi_m), k_m ~ N(0, 2/l^2) per component): one
 // realisation for the whole tray, drawn from the run's seed. The window is carved: soil whose
