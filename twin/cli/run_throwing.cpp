@@ -41,11 +41,11 @@ ConditionSummary summariseCondition(const ThrowingRun& run) {
   return summary;
 }
 
-std::vector<sweep::SweepRun> throwingGrid(const RunOptions& options, std::uint64_t seed) {
+sweep::Grid throwingGrid(const RunOptions& options) {
   sweep::Grid grid;
   for (const std::string& specification : options.grid)
     grid.dimensions.push_back(sweep::singleAxis(sweep::parseGridAxis(specification)));
-  return sweep::expandGrid(grid, 1, seed);
+  return grid;
 }
 
 std::string pointText(const sweep::SweepRun& run) {
@@ -55,21 +55,21 @@ std::string pointText(const sweep::SweepRun& run) {
   return text.empty() ? "the layout as given" : text;
 }
 
-// The point's values of `keys`, as the grid gave them.
+// The point's values of `keys` (a subsequence of the grid's keys, in point order), as given.
 std::vector<std::string> pointValues(const sweep::SweepRun& run,
                                      const std::vector<std::string>& keys) {
   std::vector<std::string> values;
-  for (const std::string& key : keys)
-    for (const auto& [point_key, value] : run.point)
-      if (point_key == key)
-        values.push_back(value);
+  for (const auto& [key, value] : run.point)
+    if (std::find(keys.begin(), keys.end(), key) != keys.end())
+      values.push_back(value);
   return values;
 }
 
 } // namespace
 
 int runThrowing(const RunOptions& options, CommandContext& context) {
-  const std::vector<sweep::SweepRun> runs = throwingGrid(options, context.seed);
+  const sweep::Grid grid = throwingGrid(options);
+  const std::vector<sweep::SweepRun> runs = sweep::expandGrid(grid, 1, context.seed);
   // Every point's configuration is checked before the first drop, so a bad grid value stops
   // the command before it has spent any time.
   std::vector<StripExperiment> experiments;
@@ -80,10 +80,7 @@ int runThrowing(const RunOptions& options, CommandContext& context) {
     experiments.push_back(loadStripExperiment(options.layout.config, overrides));
   }
   const PatchProvider patches = cachedPatches(options, context);
-  std::vector<std::string> grid_keys;
-  for (const auto& [key, value] : runs.front().point)
-    grid_keys.push_back(key);
-  const std::vector<std::string> point_keys = throwsCsvPointKeys(grid_keys);
+  const std::vector<std::string> point_keys = throwsCsvPointKeys(grid.keys());
   std::string csv = throwsCsvHeader(point_keys);
   double wall_seconds = 0.0;
   for (size_t i = 0; i < runs.size(); ++i) {
