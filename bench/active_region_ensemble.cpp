@@ -18,6 +18,11 @@
 // cached settled patch the tray is tiled with, so the ensemble resolves an effect on that
 // patch; the arrangement of another pour moves the rolls several fold (docs/soil.md, "The
 // settled patch decides more than the active region").
+// Throws are independent: run them as separate processes, one per core, e.g.
+//   seq 16 111 | xargs -P 2 -I{} sh -c 'for arm in active full; do
+//     build/bench/active_region_ensemble --arm $arm --first {} --throws 1 --label $arm \
+//       --out /tmp/ens/$arm.{}.csv; done'
+// and pool the files with bench/ensemble_stats (paired differences, 95 % intervals).
 
 #include "twin/soil_patch_cache.h"
 #include "twin/throw_ensemble.h"
