@@ -5,7 +5,7 @@
 // distributions of roll and rest offset over throws that land on different grains.
 //
 //   active_region_ensemble --arm active|full|wide --throws N [--first K] [--out FILE.csv]
-//                          [--radius D] [--set KEY=VALUE ...] [--label NAME]
+//                          [--radius D] [--set KEY=VALUE ...] [--label NAME] [--on-default-patch]
 //
 // Throw k: SN42 released 150 mm above the tray with 0.3 m/s along travel, landing flat, its
 // release point shifted by (0.37 k, 0.23 k) mm so that each throw meets another arrangement of
@@ -20,11 +20,12 @@
 // settled patch decides more than the active region").
 // Throws are independent: run them as separate processes, one per core, e.g.
 //   seq 16 111 | xargs -P 2 -I{} sh -c 'for arm in active full; do
-//     build/bench/active_region_ensemble --arm $arm --first {} --throws 1 --label $arm \
-//       --out /tmp/ens/$arm.{}.csv; done'
+//     build/bench/active_region_ensemble --arm $arm --first {} --throws 1
+//       --out /tmp/ens/$arm.{}.csv; done'   (the command on one line)
 // and pool the files with bench/ensemble_stats (paired differences, 95 % intervals).
 
 #include "twin/soil_patch_cache.h"
+#include "twin/strip_experiment.h"
 #include "twin/throw_ensemble.h"
 
 #include <CLI/CLI.hpp>
@@ -38,7 +39,8 @@ namespace {
 using namespace seedtwin;
 
 StripRunResult throwOnce(const std::string& arm, double wide_radius,
-                         const std::vector<std::string>& extra_overrides, int throw_index) {
+                         const std::vector<std::string>& extra_overrides, int throw_index,
+                         bool on_default_patch) {
   std::vector<std::string> overrides;
   if (arm == "full") {
     overrides.emplace_back("soil.active_radius_seed_diameters=100");
@@ -48,7 +50,19 @@ StripRunResult throwOnce(const std::string& arm, double wide_radius,
   overrides.insert(overrides.end(), extra_overrides.begin(), extra_overrides.end());
   static const PatchProvider patches =
       cachedSoilPatches(std::filesystem::path(SEEDTWIN_BENCH_CACHE_DIR), 1, nullptr);
-  return runEnsembleThrow(overrides, throw_index, patches, 1);
+  if (!on_default_patch) {
+    return runEnsembleThrow(overrides, throw_index, patches, 1);
+  }
+  // The patch poured with the built-in bench's soil, whatever the arm's soil settings: an arm
+  // that changes how the soil is stepped (soil.rayleigh_fraction) then throws onto the same
+  // grains as the other arms, and its throws pair with theirs.
+  static const soil::SoilBedSettings default_soil =
+      loadStripExperiment("", {}).layout.bound.settings.soil;
+  const PatchProvider default_patches = [](const soil::SoilBedSettings&,
+                                           const SoilPatchSpec& spec) {
+    return patches(default_soil, spec);
+  };
+  return runEnsembleThrow(overrides, throw_index, default_patches, 1);
 }
 
 } // namespace
@@ -72,6 +86,10 @@ int main(int argc, char** argv) {
                  "KEY=VALUE layout override on top of the arm's (repeatable), e.g. "
                  "effects.seed_shape.model=sphere");
   app.add_option("--label", label, "the CSV's arm column (default: the arm)");
+  bool on_default_patch = false;
+  app.add_flag("--on-default-patch", on_default_patch,
+               "pour the patch with the built-in bench's soil whatever --set changes, so that "
+               "an arm with other soil step settings lands on the same grains");
   app.add_option("--throws", throws, "number of throws")->check(CLI::PositiveNumber);
   app.add_option("--first", first, "index of the first throw")->check(CLI::NonNegativeNumber);
   app.add_option("--out", out, "CSV file (default: standard output)");
@@ -86,7 +104,7 @@ int main(int argc, char** argv) {
                      "bounce_mm,active_particles_max,wall_s\n");
   std::fflush(file);
   for (int k = first; k < first + throws; ++k) {
-    const StripRunResult result = throwOnce(arm, wide_radius, extra_overrides, k);
+    const StripRunResult result = throwOnce(arm, wide_radius, extra_overrides, k, on_default_patch);
     const SeedOutcome& seed = result.seeds.at(0);
     std::fprintf(file, "%s,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%zu,%.1f\n",
                  label.empty() ? arm.c_str() : label.c_str(), k, seed.settled ? 1 : 0,
