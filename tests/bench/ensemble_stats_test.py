@@ -42,7 +42,10 @@ class EnsembleStats(unittest.TestCase):
         self.assertIn("relative +20.0 % +- 26.0 % (95 %)", result.stdout)
         self.assertIn("rolled further in 3 of 4 (sign test p = 0.625)", result.stdout)
         self.assertIn("rest offset difference along +1.00 +- 0.41 mm", result.stdout)
-        self.assertIn("rest points apart, median 1.00 mm", result.stdout)
+        # Single throws within the limits: rest points 1, 0, 2, 1 mm apart, none but the second
+        # within 0.5 mm; rolls 1/2, 0/4, 2/6, 1/8 apart, only the second within 5 %.
+        self.assertIn("rest points apart, median 1.00 mm; within 0.5 mm in 1 of 4, roll within "
+                      "5 % in 1 of 4", result.stdout)
         self.assertIn("+-5 %: 41", result.stdout)
 
     def test_the_ensemble_of_18_december_gives_the_figures_in_docs_soil(self):
