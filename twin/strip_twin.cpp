@@ -460,7 +460,10 @@ private:
         // The seed rolled towards the window's edge: give it a new window around itself.
         openWindow(seed, state);
       }
-      seed.window->bed->setExternalBodyState(seed.bed_body, bedState(seed, state));
+      // Bullet has stepped the seed to the time the bed's step ends: the bed evaluates the
+      // seed-soil forces with the seed there, beside its grains of that time, not a step
+      // further on (soil_bed.h; a step ahead adds a dashpot of k dt to every contact).
+      seed.window->bed->setExternalBodyStateAtStepEnd(seed.bed_body, bedState(seed, state));
       on_soil.push_back(&seed);
     }
     stepWindows(on_soil);

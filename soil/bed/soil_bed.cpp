@@ -1484,9 +1484,13 @@ void SoilBed::Impl::step() {
     if (!external.alive) {
       continue;
     }
-    external.state.position += dt * external.state.velocity;
-    external.state.orientation =
-        rotated(external.state.orientation, dt * external.state.angular_velocity);
+    if (external.state_at_step_end) {
+      external.state_at_step_end = false; // already where it is at the end of this step
+    } else {
+      external.state.position += dt * external.state.velocity;
+      external.state.orientation =
+          rotated(external.state.orientation, dt * external.state.angular_velocity);
+    }
     if (active_distance > 0.0) {
       const double turn =
           external.state.orientation.angularDistance(external.reference_orientation);
@@ -1719,6 +1723,12 @@ void SoilBed::setExternalBodyState(ExternalBodyId body, const ExternalBodyState&
   external.state.orientation.normalize();
   external.sum = ExternalBodyWrench{};
   external.steps_averaged = 0;
+  external.state_at_step_end = false;
+}
+
+void SoilBed::setExternalBodyStateAtStepEnd(ExternalBodyId body, const ExternalBodyState& state) {
+  setExternalBodyState(body, state);
+  externalAt(impl_->externals, body).state_at_step_end = true;
 }
 
 ExternalBodyState SoilBed::externalBodyState(ExternalBodyId body) const {

@@ -192,6 +192,14 @@ public:
   ExternalBodyId addExternalBody(const ExternalBodyDescription& body,
                                  const ExternalBodyState& state);
   void setExternalBodyState(ExternalBodyId body, const ExternalBodyState& state);
+  // The pose and velocity the body has at the end of the coming step, where the bed evaluates
+  // its forces: for a body stepped by another integrator before the bed (the twin's Bullet
+  // seeds). The next step places the body there instead of moving it on by one step; after
+  // that step the bed moves it kinematically again until the next call. Handing a body's
+  // new pose to setExternalBodyState instead would put it a step ahead of the soil, and the
+  // contact force, read a step ahead (f(x + v dt) = f(x) - k dt v for a spring k), would
+  // carry a spurious dashpot k dt: damping that grows with the step.
+  void setExternalBodyStateAtStepEnd(ExternalBodyId body, const ExternalBodyState& state);
   ExternalBodyState externalBodyState(ExternalBodyId body) const;
   ExternalBodyReport externalBodyReport(ExternalBodyId body) const;
   void removeExternalBody(ExternalBodyId body);

@@ -42,6 +42,9 @@ struct ExternalBody {
   // the skin).
   Vec3 reference_position = Vec3::Zero();
   Quaternion reference_orientation = Quaternion::Identity();
+  // Set by setExternalBodyStateAtStepEnd: the state is the one at the end of the next step,
+  // so that step does not move the body.
+  bool state_at_step_end = false;
   bool alive = true;
 };
 

@@ -7,7 +7,8 @@
 // run with a message naming the particle, step, cause and remedy; a moving clump whose far
 // sphere reaches beyond the boundary shell of its near sphere still meets the soil there
 // (it cannot pass through a held particle); the active region gives the same state with 1 and
-// 2 threads.
+// 2 threads; a body stepped by an outside integrator and placed at the end of each step
+// rebounds elastically from an elastic contact (a body a step ahead of the soil is damped).
 
 #include "soil/bed/clump.h"
 #include "soil/bed/soil_bed.h"
@@ -137,6 +138,83 @@ TEST(SoilBedExternal, OverlappingMemberSpheresMakeOneContactNotDoubleStiffness) 
   const ExternalBodyReport twin_members =
       forceWith({{Vec3::Zero(), member_radius}, {Vec3::Zero(), member_radius}});
   EXPECT_EQ(single.last.force, twin_members.last.force);
+}
+
+TEST(SoilBedExternal, AStateSetAtStepEndIsWhereTheStepLeavesTheBody) {
+  SoilBed bed(SoilBedSettings{}, weightlessBox());
+  bed.addSphere(Vec3(0.01, 0.01, 0.002), Vec3::Zero(), true); // far below the body
+  ExternalBodyState state;
+  state.position = Vec3(0.01, 0.01, 0.01);
+  state.velocity = Vec3(0.3, -0.1, -0.5);
+  state.angular_velocity = Vec3(20.0, 0.0, 5.0);
+  const ExternalBodyId id = bed.addExternalBody(seedBody({{Vec3::Zero(), 1e-3}}), state);
+  const double dt = bed.timeStep();
+  // The state at the start of the step: the step moves the body on with its velocity.
+  bed.setExternalBodyState(id, state);
+  bed.step();
+  const Vec3 moved_on = state.position + dt * state.velocity;
+  EXPECT_EQ(bed.externalBodyState(id).position, moved_on);
+  // The state at the end of the step: the step leaves it there, pose and velocity...
+  bed.setExternalBodyStateAtStepEnd(id, state);
+  bed.step();
+  EXPECT_EQ(bed.externalBodyState(id).position, state.position);
+  EXPECT_EQ(bed.externalBodyState(id).orientation.coeffs(), state.orientation.coeffs());
+  EXPECT_EQ(bed.externalBodyState(id).velocity, state.velocity);
+  // ...for that one step; the next moves it on again.
+  bed.step();
+  EXPECT_EQ(bed.externalBodyState(id).position, moved_on);
+}
+
+// Restitution of a grain-sized body, stepped from outside as the twin steps a Bullet seed
+// (symplectic Euler with the force of the bed's last step, then the new state handed to the
+// bed), in a head-on impact on a fixed soil particle with an elastic, frictionless contact:
+// e = 1, lambda = 0, no adhesion, so the law itself dissipates nothing. Placed at the end of
+// each step, the body rebounds with its impact speed; handed over as the state at the start
+// of the step, the force is read a step ahead and a dashpot k dt damps it (e of about 0.9 at
+// this contact's omega dt ~ 0.08).
+double restitutionDrivenFromOutside(bool at_step_end) {
+  SoilBed bed(SoilBedSettings{}, weightlessBox());
+  const Vec3 soil(0.01, 0.01, 0.01);
+  const std::uint32_t grain = bed.addSphere(soil, Vec3::Zero(), true);
+  ExternalBodyDescription body = seedBody({{Vec3::Zero(), kRadius}});
+  body.mass = bed.particleMass(grain);
+  body.contact.restitution = 1.0;
+  body.contact.plasticity_ratio = 0.0;
+  body.contact.surface_energy = 0.0;
+  body.contact.sliding_friction = 0.0;
+  body.contact.rolling_friction = 0.0;
+  const double impact_speed = 0.5; // m/s
+  ExternalBodyState state;
+  state.position = soil + Vec3(0, 0, 2.0 * kRadius + 5e-6);
+  state.velocity = Vec3(0, 0, -impact_speed);
+  const ExternalBodyId id = bed.addExternalBody(body, state);
+  const double dt = bed.timeStep();
+  bool touched = false;
+  for (int step = 0; step < 200000; ++step) {
+    const Vec3 force = bed.externalBodyReport(id).last.force;
+    state.velocity += dt / body.mass * force;
+    state.position += dt * state.velocity;
+    if (at_step_end) {
+      bed.setExternalBodyStateAtStepEnd(id, state);
+    } else {
+      bed.setExternalBodyState(id, state);
+    }
+    bed.step();
+    const int contacts = bed.externalBodyReport(id).contacts;
+    touched = touched || contacts > 0;
+    if (touched && contacts == 0 && state.velocity.z() > 0.0) {
+      return state.velocity.z() / impact_speed;
+    }
+  }
+  ADD_FAILURE() << "the body never left the soil particle";
+  return 0.0;
+}
+
+TEST(SoilBedExternal, BodySteppedFromOutsideReboundsElasticallyWhenPlacedAtStepEnd) {
+  // Measured 1.000001: symplectic Euler's error at entry and exit of the contact.
+  EXPECT_NEAR(restitutionDrivenFromOutside(true), 1.0, 1e-4);
+  // The coupling the twin used before 21 Dec 2026: a step ahead, a dashpot of k dt (0.890).
+  EXPECT_LT(restitutionDrivenFromOutside(false), 0.95);
 }
 
 TEST(SoilBedExternal, ActiveRegionIntegratesOnlyParticlesNearTheBody) {
