@@ -1484,8 +1484,12 @@ void SoilBed::Impl::step() {
     if (!external.alive) {
       continue;
     }
+    // A body placed at the step's end is already there. (When the forces were invalid, the
+    // evaluation at the top of this step also saw it there, v dt ahead of the grains; that
+    // happens only on a window's first step, where the twin's seed is 3 mm above the soil or,
+    // on a window opened at the edge of the last, off by about 1e-7 m.)
     if (external.state_at_step_end) {
-      external.state_at_step_end = false; // already where it is at the end of this step
+      external.state_at_step_end = false;
     } else {
       external.state.position += dt * external.state.velocity;
       external.state.orientation =
