@@ -17,11 +17,26 @@ struct SoilMaterial {
   double density = 2600.0;      // rho, kg/m^3
 };
 
+// Table 1's soil-soil row (EepaParameters' defaults) with type-C rolling resistance. The
+// paper ran EDEM's type A (eq. 12), whose torque keeps its full size mu_r R* |f_n| down to
+// zero spin and flips with it, so it cannot hold a loaded grain still: the grain chatters
+// (for a 1 mm grain carrying its own weight, Table 1's mu_r = 0.7 turns its spin by 0.08
+// rad/s per 4.4 us step) and a seed's roll over such grains depends on the step: -26 % from
+// 0.2 to 0.4 of the Rayleigh time (docs/soil.md, "Type-A rolling among the grains"). Type C
+// (Ai et al. 2011) has the same limit torque, holds a grain still below it like the
+// continuous type A does, and its rolls agree between those steps. The seed-soil and
+// seed-seed pairs keep type A: a seed's inertia is 1e4 times a grain's.
+inline EepaParameters tableOneSoilSoil() {
+  EepaParameters soil_soil;
+  soil_soil.rolling_model = RollingResistanceModel::ElasticPlasticSpring;
+  return soil_soil;
+}
+
 struct SoilBedSettings {
   double particle_diameter = 1.0e-3; // m, paper section 3.2
   double clump_fraction = 0.5;       // share of 3-sphere clumps in the mix, 1 ("uniform mix")
   SoilMaterial material;
-  EepaParameters soil_soil; // Table 1 soil-soil
+  EepaParameters soil_soil = tableOneSoilSoil(); // Table 1 soil-soil, type-C rolling
   // Time step as a fraction of the Rayleigh time computed with the unloading stiffness k2
   // (notes section 4: EDEM users take 20-40 %). A fixed step (time_step > 0) overrides it
   // and must not exceed the stable limit.

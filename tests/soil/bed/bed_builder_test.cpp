@@ -119,7 +119,11 @@ TEST_P(SmallPatchTest, SettlesWithNoHealthErrorAndFillsTheDepthLoosely) {
 }
 
 TEST(BedBuilder, PouringWithoutAdhesionThenSwitchingItOnGivesADenserBedAtRest) {
-  const SoilBedSettings settings; // Table 1 EEPA soil, gamma 1 J/m^2
+  // Table 1 EEPA soil, gamma 1 J/m^2, with the paper's type-A rolling: the soil the
+  // fractions of docs/soil.md ("Settled beds") were measured on. The twin's type-C soil pours
+  // denser with adhesion on (0.506 here), which leaves the option less to add (0.534).
+  SoilBedSettings settings;
+  settings.soil_soil.rolling_model = RollingResistanceModel::ConstantTorque;
   BedBuildRequest built = twinPatchRequest(6e-3, 4e-3);
   const auto interiorSolidFraction = [&](const SoilBed& bed) {
     return bed.solidFraction(Vec3(0, 0, 1e-3), Vec3(6e-3, 6e-3, 2.5e-3), 0.05e-3);

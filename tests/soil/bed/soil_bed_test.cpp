@@ -176,6 +176,7 @@ TEST(SoilBed, TypeARollingOnTheFloorDeceleratesAtFiveSeventhsMuRG) {
   settings.soil_soil.surface_energy = 0.0; // no adhesion: F_n = m g exactly
   settings.soil_soil.rolling_friction = 0.2;
   settings.soil_soil.restitution = 0.3;
+  settings.soil_soil.rolling_model = RollingResistanceModel::ConstantTorque;
   SoilBed bed(settings, closedBox(0.05, 0.01));
   const std::uint32_t id = bed.addSphere(Vec3(0.005, 0.005, kRadius));
   bed.steps(20000); // settle on the floor
@@ -273,6 +274,49 @@ TEST(SoilBed, TypeCComesToRestWithoutJitterWhereTypeAJitters) {
   EXPECT_LT(type_c_spin, 1e-4 * type_c_kick);
   EXPECT_GT(type_a_spin, 0.01 * type_a_kick) << "type A is expected to chatter";
   EXPECT_LT(type_a_spin, type_a_kick);
+}
+
+// Why the soil-soil pair is type C (soil/bed/soil_bed_settings.h): a sphere on a floor whose
+// slope (tan = mu_r / 2) is below what its rolling resistance holds. The continuous type A
+// holds it still (the torque is set-valued at zero spin); the discrete one flips with the
+// spin every few steps and its mean spin is of the size of one step's kick, so the sphere
+// creeps downhill at a speed proportional to the step. Type C holds it with its spring: after
+// the load is taken up it does not move on.
+double creepSpeedDownhill(RollingResistanceModel model, double rayleigh_fraction) {
+  SoilBedSettings settings;
+  settings.soil_soil.surface_energy = 0.0;
+  settings.soil_soil.rolling_friction = 0.2;
+  settings.soil_soil.restitution = 0.3;
+  settings.soil_soil.rolling_model = model;
+  settings.rayleigh_fraction = rayleigh_fraction;
+  BedDomain domain = closedBox(0.05, 0.01);
+  const double slope = std::atan(0.5 * settings.soil_soil.rolling_friction);
+  domain.gravity = 9.81 * Vec3(std::sin(slope), 0.0, -std::cos(slope));
+  SoilBed bed(settings, domain);
+  const std::uint32_t id = bed.addSphere(Vec3(0.025, 0.005, kRadius));
+  const auto stepFor = [&](double seconds) {
+    bed.steps(static_cast<long long>(std::llround(seconds / bed.timeStep())));
+  };
+  stepFor(0.25); // the contact's springs take up the load (type C moves 0.07 um doing so)
+  const double start_x = bed.particle(id).position.x();
+  const double start_time = bed.time();
+  stepFor(0.2);
+  return (bed.particle(id).position.x() - start_x) / (bed.time() - start_time);
+}
+
+TEST(SoilBed, TypeACreepsDownABelowLimitSlopeAtASpeedSetByTheStepWhereTypeCHolds) {
+  const double type_a = creepSpeedDownhill(RollingResistanceModel::ConstantTorque, 0.2);
+  const double type_a_half_step = creepSpeedDownhill(RollingResistanceModel::ConstantTorque, 0.1);
+  const double type_c = creepSpeedDownhill(RollingResistanceModel::ElasticPlasticSpring, 0.2);
+  std::printf("creep downhill: type A %.3g m/s (step 0.2 of Rayleigh), %.3g m/s (0.1); type C "
+              "%.3g m/s\n",
+              type_a, type_a_half_step, type_c);
+  EXPECT_GT(type_a, 0.0);
+  // First order in the step: halving it halves the creep.
+  EXPECT_NEAR(type_a_half_step / type_a, 0.5, 0.1);
+  // Type C only swings on its undamped rolling spring (hundredths of a micrometre either way
+  // here: 0.2 s x 6e-8 m/s), 1 % of type A's creep in the same window.
+  EXPECT_LT(std::abs(type_c), 0.02 * type_a);
 }
 
 TEST(SoilBed, PeriodicBoundaryCarriesParticlesAndForcesAcross) {
