@@ -23,10 +23,10 @@ tray:
   # The five replicates land on five pours of the soil patch (the paper's "different bed
   # locations"), so a condition's mean is not one arrangement of grains.
   patch_pours: 5
-  # The tilled soil's relief, carved into the DEM bed (the rigid soil ignores it): 1 mm RMS
-  # over 5 mm keeps SN42's roll near the paper's on 0 and 15 degrees and JD17's and ZD39's on
-  # 15 degrees, where the flat-topped bed lets SN42 run away (docs/diagnosis.md, "One relief
-  # for both inclinations").
+  # The tilled soil's relief, carved into the DEM bed (the rigid soil ignores it). On the
+  # flat-topped bed SN42 runs away down 15 degrees; 1.5 mm RMS over 5 mm stops all five drops
+  # after 22-70 mm (paper 43.16 mm), where 1 mm lets one run away and 1.25 mm lets one roll
+  # 173 mm (type-C soil rolling; docs/diagnosis.md, "The relief re-fitted on type-C soil").
   relief:
-    amplitude_mm: 1
+    amplitude_mm: 1.5
     correlation_length_mm: 5
