@@ -2,10 +2,11 @@
 // dropped onto the soil barely bounce, they roll further on a plane inclined 15 degrees than
 // on a flat one (the paper: SN42 rolls 5.09 mm at 0 deg and 43.16 mm at 15 deg), and come to
 // rest. Five drops per plane, on the layout's five pours and its 1.5 mm RMS relief. Label
-// `long` (about 50 min on 2 cores). The same drops through `seedtwin --seed 11 run` (22 Dec
-// 2026, type-C soil rolling): all at rest, mean roll 15.84 mm at 0 deg and 50.78 mm at 15 deg,
-// largest bounce 2.18 mm; on the 1 mm relief fitted with type-A soil one of the 15-degree
-// seeds ran away (docs/diagnosis.md, "The relief re-fitted on type-C soil").
+// `long` (27 min on 2 cores, 22 Dec 2026, type-C soil rolling): all at rest, mean roll 15.84
+// mm at 0 deg and 50.78 mm at 15 deg, largest bounce 2.18 mm (the same to the digit as
+// `seedtwin --threads 1 --seed 11 run` of its drops); on the 1 mm relief fitted with type-A
+// soil one of the 15-degree seeds ran away (docs/diagnosis.md, "The relief re-fitted on
+// type-C soil").
 // History: on the flat-topped bed (before tray.relief) it failed: the seed either stayed in its
 // impact crater or climbed out and ran away down 15 degrees (508 mm, not at rest after 2 s),
 // at every soil stiffness tried (docs/diagnosis.md, "The 15-degree roll on the DEM bed"). The
