@@ -10,8 +10,9 @@
 // History: on the flat-topped bed (before tray.relief) it failed: the seed either stayed in its
 // impact crater or climbed out and ran away down 15 degrees (508 mm, not at rest after 2 s),
 // at every soil stiffness tried (docs/diagnosis.md, "The 15-degree roll on the DEM bed"). The
-// relief calibrated on this test (docs/diagnosis.md, "One relief for both inclinations")
-// catches the seed after some tens of mm, as the paper's tilled soil did.
+// relief calibrated on this test (docs/diagnosis.md, "One relief for both inclinations" with
+// type-A soil rolling, "The relief re-fitted on type-C soil" since) catches the seed after
+// some tens of mm, as the paper's tilled soil did.
 
 #include "twin/throwing_experiment.h"
 #include "twin_fixture.h"
