@@ -1120,8 +1120,7 @@ void SoilBed::Impl::pairBlockForces(const SoilCall& soil_call, std::size_t begin
 
 template <class SoilCall, class WallCall>
 void SoilBed::Impl::pairAndWallForces(const SoilCall& soil_call, const WallCall& wall_call) {
-  const std::size_t in_play_count = in_play_spheres.size();
-  const int thread_count = threadsFor(in_play_count);
+  const int thread_count = forceThreads();
   std::vector<HealthFailure> failures(thread_count);
   if (pair_batches.size() < static_cast<std::size_t>(thread_count)) {
     pair_batches.resize(thread_count);
@@ -1350,7 +1349,7 @@ void SoilBed::Impl::kickBody(std::uint32_t body, double half_step) {
 
 void SoilBed::Impl::kick(double half_step) {
   const std::size_t moving_count = moving_bodies.size();
-#pragma omp parallel for schedule(static) num_threads(threadsFor(moving_count))
+#pragma omp parallel for schedule(static) num_threads(forceThreads())
   for (std::size_t k = 0; k < moving_count; ++k) {
     kickBody(moving_bodies[k], half_step);
   }
@@ -1362,7 +1361,7 @@ void SoilBed::Impl::kick(double half_step) {
 double SoilBed::Impl::kickAndDrift() {
   const std::size_t moving_count = moving_bodies.size();
   double max_displacement_squared = 0.0;
-  const int thread_count = threadsFor(moving_count);
+  const int thread_count = forceThreads();
   std::vector<HealthFailure> failures(thread_count);
 #pragma omp parallel num_threads(thread_count) reduction(max : max_displacement_squared)
   {

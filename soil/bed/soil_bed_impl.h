@@ -110,6 +110,13 @@ public:
     return static_cast<int>(
         std::clamp<std::size_t>(work / per_thread, 1, static_cast<std::size_t>(options.threads)));
   }
+  // Threads of a force evaluation, and of the integration steps around it: the integration
+  // splits the moving bodies statically over the same threads as the force loop's gather
+  // (gatherBodyForce), so each body is kicked by the thread whose core just wrote its force.
+  // Splitting by the bodies' own count instead left a 10 000-grain bed (about 6 000 bodies,
+  // below min_work_per_thread per thread) integrating on one thread that read the other
+  // core's half of the forces: slower on 2 threads than on 1 (docs/soil.md).
+  int forceThreads() const { return threadsFor(in_play_spheres.size()); }
   void requireRebuild() {
     rebuild_needed = true;
     forces_valid = false;
