@@ -1,6 +1,6 @@
 // Claims (issue "strip-width twin", acceptance; paper section 5.4, Figures 17-18), label long
-// (per variety 6 DEM runs of up to 4 seeds: 23-26 min on an idle 2-core machine, 160-310 s
-// per run, up to an hour with another job on the second core), for each variety, median of 3
+// (per variety 6 DEM runs of 4 seeds: 31 min for ZD39 on an idle 2-core machine, 180-440 s
+// per run, an hour or more with another job on the machine), for each variety, median of 3
 // replicates of 4 seeds on one row of the built-in bench on the DEM soil tray:
 // - the strip is wider (relative width) and more scattered (lateral SD) on the soil tray than
 //   on the bare belt, where seeds lie almost on a line;
@@ -24,6 +24,18 @@ struct StripMedians {
   double standard_deviation = 0.0; // m
 };
 
+// Every run lands the same number of seeds. The relative width is the range of the lateral
+// positions, and the range of n draws grows with n (expected 1.13 sigma for n = 2, 2.06 sigma
+// for n = 4, normal draws): on the paper's 500 mm tray a run at 1.5 m/s holds only 2 seeds
+// (8 seeds/s for 1/3 s) against 4 at 0.5 m/s (capped from 8), which handicapped the fast width
+// by 1.8x and failed ZD39 on type-C soil (docs/soil.md). A 1000 mm tray at 1.5 m/s
+// holds 4 as well; the cost of a run grows with seeds, not with tray area.
+constexpr int kSeedsPerRun = 4;
+
+std::string trayLengthMillimetres(const std::string& belt_speed) {
+  return belt_speed == "1.5" ? "1000" : "500";
+}
+
 double median(std::array<double, 3> values) {
   std::sort(values.begin(), values.end());
   return values[1];
@@ -36,12 +48,14 @@ StripMedians medianStrip(const std::string& variety, const std::string& belt_spe
   for (int replicate = 0; replicate < 3; ++replicate) {
     const StripExperiment experiment = testing::benchExperiment(
         {"seeds.variety=" + variety, "belt.speed_mps=" + belt_speed, "belt.surface=" + surface,
-         "seeds.max_count=4", "wheel.rows_y_mm=[0]"});
+         "seeds.max_count=" + std::to_string(kSeedsPerRun), "wheel.rows_y_mm=[0]",
+         "tray.length_mm=" + trayLengthMillimetres(belt_speed)});
     const Layout& layout = experiment.layout.bound.settings;
     const StripRunResult result = runStripTwin(
         layout, experiment.species(), testing::testPatches(),
         {.threads = 2, .seed = 100 + static_cast<std::uint64_t>(replicate), .progress = {}});
     const StripSummary strip = summariseStrip(layout, result);
+    EXPECT_EQ(strip.seeds, kSeedsPerRun) << variety << " " << belt_speed << " " << surface;
     EXPECT_EQ(strip.settled, strip.seeds) << variety << " " << belt_speed << " " << surface;
     widths[replicate] = strip.lateral.relative_width;
     deviations[replicate] = strip.lateral.standard_deviation;
