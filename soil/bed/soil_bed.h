@@ -58,9 +58,10 @@ struct SoilBedOptions {
   // order never changes results beyond round-off of the summation order, which is fixed by
   // the order, so determinism per thread count and across thread counts is kept.
   bool sort_along_curve = true;
-  // A loop gets a second thread only with at least this many items (spheres, bodies) per
-  // thread: below it waking a thread costs more than it saves, and far more on a loaded
-  // machine. Results do not depend on it.
+  // A loop gets a second thread only with at least this many items per thread: spheres for
+  // the neighbour search, in-play spheres for the force loop and for the integration around
+  // it (which follows the force loop's split of the bodies). Below it waking a thread costs
+  // more than it saves, and far more on a loaded machine. Results do not depend on it.
   std::size_t min_work_per_thread = 4096;
 };
 

@@ -113,7 +113,7 @@ public:
   // Threads of a force evaluation, and of the integration steps around it: the integration
   // splits the moving bodies statically over the same threads as the force loop's gather
   // (gatherBodyForce), so each body is kicked by the thread whose core just wrote its force.
-  // Splitting by the bodies' own count instead left a 10 000-grain bed (about 6 000 bodies,
+  // Splitting by the bodies' own count instead left a 10 000-grain bed (about 5 000 bodies,
   // below min_work_per_thread per thread) integrating on one thread that read the other
   // core's half of the forces: slower on 2 threads than on 1 (docs/soil.md).
   int forceThreads() const { return threadsFor(in_play_spheres.size()); }
