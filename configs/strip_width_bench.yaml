@@ -9,3 +9,12 @@ belt:
 
 seeds:
   variety: SN42
+
+soil:
+  # Twice the soil bed's default step (0.2 of the Rayleigh time), which halves the cost of a
+  # seed (docs/soil.md, "The strip bench steps at 0.4 of the Rayleigh time"). EDEM's users take
+  # 20-40 % (notes section 4). With type-C soil-soil rolling the roll does not move with the
+  # step: the same 12 landings roll -0.1 % +- 10.1 % at 0.4 against 0.2 (6 of 12 further).
+  # The patch is still poured at tray.patch_pour_rayleigh_fraction (0.2), so the seeds land on
+  # the same grains as at the default step.
+  rayleigh_fraction: 0.4

@@ -70,6 +70,12 @@ struct SoilTraySettings {
   // lands on the pour of seed patch_pour_seed + (i mod patch_pours).
   int patch_pour_seed = 1;
   int patch_pours = 1;
+  // Time step of the patch's pour, as a fraction of the Rayleigh time (soil/bed/time_step.h).
+  // The pour has its own step so that a run's soil.rayleigh_fraction can change without
+  // pouring another arrangement of grains: a settled patch poured at another step is another
+  // arrangement (the pour is chaotic), and the arrangement moves a seed's roll several fold
+  // (twin/soil_patch_cache.h), which would hide what the run's step itself changes.
+  double patch_pour_rayleigh_fraction = 0.2; // 1
   int window_tiles = 4;
 };
 

@@ -208,10 +208,15 @@ private:
     const double relief_allowance = rough ? machines::reliefCarveDepth(relief.amplitude()) : 0.0;
     // Seed i lands on pour i mod patch_pours (openWindow): with several pours a run's figures
     // average over arrangements of grains instead of holding for one.
+    // The patch is poured at its own step (tray.patch_pour_rayleigh_fraction) and the run
+    // steps at the soil's: a window loads the settled grains at rest with fresh contacts.
+    soil::SoilBedSettings pour_soil = layout_.soil;
+    pour_soil.rayleigh_fraction = layout_.tray.patch_pour_rayleigh_fraction;
+    pour_soil.time_step = 0.0;
     std::vector<machines::SoilPatch> pours;
     for (int pour = 0; pour < layout_.tray.patch_pours; ++pour)
       pours.push_back(patch_provider(
-          layout_.soil,
+          pour_soil,
           SoilPatchSpec{layout_.tray.depth + relief_allowance, layout_.tray.patch_size,
                         static_cast<std::uint32_t>(layout_.tray.patch_pour_seed + pour)}));
     tray_.emplace(layout_.soil, std::move(pours), gravity_, relief);

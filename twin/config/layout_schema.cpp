@@ -144,6 +144,10 @@ void describeMachineKeys(SectionBuilder<Layout, Layout>& root) {
                "Number of pours the seeds' soil is drawn from: seed i lands on the pour of "
                "seed patch_pour_seed + (i mod patch_pours), so a run's figures average over "
                "that many arrangements of grains (each pour is settled once and cached).")
+      .number("patch_pour_rayleigh_fraction", &SoilTraySettings::patch_pour_rayleigh_fraction,
+              units::none, openClosed(0, 1),
+              "Time step of the patch's pour as a fraction of the Rayleigh time; the run steps "
+              "at soil.rayleigh_fraction, so changing that keeps the arrangement of grains.")
       .integer("window_tiles", &SoilTraySettings::window_tiles, closed(1, 16),
                "A seed near the soil gets a window of this many patches per side.");
   tray.section("rigid", &SoilTraySettings::rigid,
