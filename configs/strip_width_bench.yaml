@@ -11,10 +11,12 @@ seeds:
   variety: SN42
 
 soil:
-  # Twice the soil bed's default step (0.2 of the Rayleigh time), which halves the cost of a
-  # seed (docs/soil.md, "The strip bench steps at 0.4 of the Rayleigh time"). EDEM's users take
-  # 20-40 % (notes section 4). With type-C soil-soil rolling the roll does not move with the
-  # step: the same 12 landings roll -0.1 % +- 10.1 % at 0.4 against 0.2 (6 of 12 further).
+  # 1.5 times the soil bed's default step (0.2 of the Rayleigh time), so a seed costs a third
+  # less (docs/soil.md, "The strip bench's step"). EDEM's users take 20-40 % (notes section 4).
+  # With type-C soil-soil rolling the roll does not move with the step: 12 landings roll
+  # -0.1 % +- 10.1 % at 0.4 against 0.2. 0.3 is the largest step tried at which the
+  # integration keeps a conservative gas's energy within 0.5 % over 1e5 steps (test
+  # SoilBed.ConservativeSystemConservesEnergyAtTheStripBenchsStep; at 0.4 it drifts up to 2 %).
   # The patch is still poured at tray.patch_pour_rayleigh_fraction (0.2), so the seeds land on
   # the same grains as at the default step.
-  rayleigh_fraction: 0.4
+  rayleigh_fraction: 0.3

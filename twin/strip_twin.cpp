@@ -490,19 +490,29 @@ private:
 
   // Each seed on the soil has a window of its own, so the windows step independently. With
   // several seeds on the soil the threads take whole windows (a window of a few thousand
-  // active grains is too small to split well); with one, its bed uses all threads. A bed's
-  // result does not depend on its thread count (soil/bed/soil_bed.h), so neither does the
-  // twin's. A health error inside a thread is carried out and rethrown for the first seed.
+  // active grains is too small to split well); with one, its bed uses all threads. An odd
+  // window out would leave a thread idle while the last window steps alone (10 % of the
+  // default run's samples were libgomp's wait), so with 2 threads an odd count steps its last
+  // window split over both after the others went by pairs. A bed's result does not depend on
+  // its thread count (soil/bed/soil_bed.h), so neither does the twin's. A health error inside
+  // a thread is carried out and rethrown for the first seed.
   void stepWindows(const std::vector<TrackedSeed*>& on_soil) {
+    const int threads = options_.threads;
     const int count = static_cast<int>(on_soil.size());
-    if (count <= 1 || options_.threads <= 1) {
-      for (TrackedSeed* seed : on_soil) {
-        seed->window->bed->setThreads(options_.threads);
-        seed->window->bed->step();
-      }
-      return;
+    int whole_windows = count > 1 && threads > 1 ? count : 0;
+    if (threads == 2 && count > 1 && count % 2 == 1)
+      --whole_windows; // the last window is split over both threads below
+    if (whole_windows > 0)
+      stepWholeWindows(on_soil, whole_windows);
+    for (std::size_t i = static_cast<std::size_t>(whole_windows); i < on_soil.size(); ++i) {
+      on_soil[i]->window->bed->setThreads(threads);
+      on_soil[i]->window->bed->step();
     }
-    std::vector<std::exception_ptr> errors(on_soil.size());
+  }
+
+  // Steps the first `count` windows, one thread each.
+  void stepWholeWindows(const std::vector<TrackedSeed*>& on_soil, int count) {
+    std::vector<std::exception_ptr> errors(static_cast<std::size_t>(count));
 #pragma omp parallel for schedule(dynamic, 1) num_threads(std::min(count, options_.threads))
     for (int i = 0; i < count; ++i) {
       try {

@@ -120,13 +120,16 @@ TEST(SoilBed, SphereRestsOnTheFloorAtTheHertzStaticOverlap) {
   EXPECT_NEAR(overlap, expected, 1e-3 * expected);
 }
 
-TEST(SoilBed, ConservativeSystemConservesEnergyOverHundredThousandSteps) {
-  // e = 1, no friction, no rolling friction, Hertz (no plasticity, no adhesion); spheres and
-  // clumps in a periodic box over the floor, under gravity.
+// The largest relative drift of the total energy over 1e5 steps of a conservative system
+// (e = 1, no friction, no rolling friction, Hertz: no plasticity, no adhesion): spheres and
+// clumps in a periodic box over the floor, under gravity, stepped at `rayleigh_fraction`.
+double worstEnergyDriftOverHundredThousandSteps(double rayleigh_fraction) {
   BedDomain domain;
   domain.length = 7.2e-3;
   domain.width = 7.2e-3;
-  SoilBed bed(hertzSettings(), domain, hertzOptions(1.0, 0.0));
+  SoilBedSettings settings = hertzSettings();
+  settings.rayleigh_fraction = rayleigh_fraction;
+  SoilBed bed(settings, domain, hertzOptions(1.0, 0.0));
   addRandomGas(bed, testing::testSeed(5), 4, 4, 4, 0.3);
   const auto energy = [&] {
     return bed.kineticEnergy() + bed.gravitationalPotentialEnergy() + hertzElasticEnergy(bed);
@@ -140,9 +143,22 @@ TEST(SoilBed, ConservativeSystemConservesEnergyOverHundredThousandSteps) {
     worst = std::max(worst, std::abs(energy() - initial) / initial);
     contacts_seen += static_cast<long long>(bed.contacts().size());
   }
-  std::cout << "largest relative energy drift " << worst << "\n";
+  std::cout << "rayleigh fraction " << rayleigh_fraction << ": largest relative energy drift "
+            << worst << "\n";
   EXPECT_GT(contacts_seen, 100) << "the particles must collide for the test to mean anything";
-  EXPECT_LT(worst, 0.005) << "largest relative energy drift over " << bed.stepCount() << " steps";
+  return worst;
+}
+
+TEST(SoilBed, ConservativeSystemConservesEnergyOverHundredThousandSteps) {
+  EXPECT_LT(worstEnergyDriftOverHundredThousandSteps(SoilBedSettings{}.rayleigh_fraction), 0.005);
+}
+
+// The strip bench steps at 0.3 of the Rayleigh time (configs/strip_width_bench.yaml): the
+// integration must conserve energy there too. It is the largest of the steps tried that did
+// on four random gases (seeds 5-8: 0.22-0.47 %); at 0.35 one of the four drifted 0.65 %, at
+// 0.4 all four 0.52-2.1 % (docs/soil.md, "The strip bench's step").
+TEST(SoilBed, ConservativeSystemConservesEnergyAtTheStripBenchsStep) {
+  EXPECT_LT(worstEnergyDriftOverHundredThousandSteps(0.3), 0.005);
 }
 
 TEST(SoilBed, TorqueFreeClumpKeepsAngularMomentumAndEnergy) {
