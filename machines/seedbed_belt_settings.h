@@ -74,7 +74,8 @@ struct SoilTraySettings {
   // The pour has its own step so that a run's soil.rayleigh_fraction can change without
   // pouring another arrangement of grains: a settled patch poured at another step is another
   // arrangement (the pour is chaotic), and the arrangement moves a seed's roll several fold
-  // (twin/soil_patch_cache.h), which would hide what the run's step itself changes.
+  // (twin/soil_patch_cache.h), which would hide what the run's step itself changes. The pour
+  // takes this fraction also when soil.time_step_s fixes the run's step.
   double patch_pour_rayleigh_fraction = 0.2; // 1
   int window_tiles = 4;
 };

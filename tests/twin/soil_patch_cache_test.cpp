@@ -8,7 +8,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <gtest/gtest.h>
+#include <string>
 #include <unistd.h>
+#include <vector>
 
 namespace seedtwin {
 namespace {
@@ -18,6 +20,15 @@ std::filesystem::path freshFolder(const std::string& name) {
                                        ("seedtwin-patch-cache-" + std::to_string(getpid())) / name;
   std::filesystem::remove_all(folder);
   return folder;
+}
+
+// A patch of the spec's size without grains, for tests that only look at what a run asks for.
+machines::SoilPatch emptyPatch(const SoilPatchSpec& spec) {
+  machines::SoilPatch patch;
+  patch.length = spec.size;
+  patch.width = spec.size;
+  patch.surface_height = spec.depth;
+  return patch;
 }
 
 // A sweep over any soil setting the settled bed depends on must not reuse one patch for all
@@ -98,11 +109,7 @@ TEST(SoilPatchCache, ARunAsksForEachPourOfItsLayoutOnce) {
   const PatchProvider recording = [&asked](const soil::SoilBedSettings&,
                                            const SoilPatchSpec& spec) {
     asked.push_back(spec);
-    machines::SoilPatch patch;
-    patch.length = spec.size;
-    patch.width = spec.size;
-    patch.surface_height = spec.depth;
-    return patch;
+    return emptyPatch(spec);
   };
   const StripExperiment experiment = testing::benchExperiment(
       {"tray.patch_pour_seed=7", "tray.patch_pours=3", "tray.patch_size_mm=12"});
@@ -114,6 +121,38 @@ TEST(SoilPatchCache, ARunAsksForEachPourOfItsLayoutOnce) {
     EXPECT_DOUBLE_EQ(asked[pour].depth, 8e-3);
     EXPECT_DOUBLE_EQ(asked[pour].size, 12e-3);
   }
+}
+
+// The patch is poured at tray.patch_pour_rayleigh_fraction, not at the run's step: a run at
+// another soil.rayleigh_fraction (the strip bench's 0.3) lands on the same grains as one at
+// the bed's default, and a fixed run step (soil.time_step_s) is not the pour's either.
+TEST(SoilPatchCache, TheRunsStepDoesNotChangeThePatchItIsPouredAt) {
+  std::vector<soil::SoilBedSettings> asked;
+  const PatchProvider recording = [&asked](const soil::SoilBedSettings& soil,
+                                           const SoilPatchSpec& spec) {
+    asked.push_back(soil);
+    return emptyPatch(spec);
+  };
+  const auto pourSoil = [&](const std::vector<std::string>& overrides) {
+    asked.clear();
+    const StripExperiment experiment = testing::benchExperiment(overrides);
+    runTwin(experiment.layout.bound.settings, experiment.species(), {}, recording,
+            {.threads = 1, .seed = 1, .progress = {}});
+    EXPECT_EQ(asked.size(), 1u);
+    return asked.at(0);
+  };
+  const std::filesystem::path folder = "cache";
+  const SoilPatchSpec spec{8e-3, 0.016, 1};
+  const soil::SoilBedSettings bench = pourSoil({});
+  EXPECT_DOUBLE_EQ(bench.rayleigh_fraction, 0.2);
+  EXPECT_EQ(bench.time_step, 0.0);
+  for (const char* run_step :
+       {"soil.rayleigh_fraction=0.2", "soil.rayleigh_fraction=0.25", "soil.time_step_s=3e-6"})
+    EXPECT_EQ(soilPatchFile(folder, pourSoil({run_step}), spec), soilPatchFile(folder, bench, spec))
+        << run_step;
+  const soil::SoilBedSettings other_pour = pourSoil({"tray.patch_pour_rayleigh_fraction=0.15"});
+  EXPECT_DOUBLE_EQ(other_pour.rayleigh_fraction, 0.15);
+  EXPECT_NE(soilPatchFile(folder, other_pour, spec), soilPatchFile(folder, bench, spec));
 }
 
 } // namespace

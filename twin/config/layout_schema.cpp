@@ -147,7 +147,8 @@ void describeMachineKeys(SectionBuilder<Layout, Layout>& root) {
       .number("patch_pour_rayleigh_fraction", &SoilTraySettings::patch_pour_rayleigh_fraction,
               units::none, openClosed(0, 1),
               "Time step of the patch's pour as a fraction of the Rayleigh time; the run steps "
-              "at soil.rayleigh_fraction, so changing that keeps the arrangement of grains.")
+              "at soil.rayleigh_fraction (or soil.time_step_s), so changing those keeps the "
+              "arrangement of grains.")
       .integer("window_tiles", &SoilTraySettings::window_tiles, closed(1, 16),
                "A seed near the soil gets a window of this many patches per side.");
   tray.section("rigid", &SoilTraySettings::rigid,
