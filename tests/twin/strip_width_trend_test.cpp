@@ -1,6 +1,7 @@
 // Claims (issue "strip-width twin", acceptance; paper section 5.4, Figures 17-18), label long
-// (per variety 6 DEM runs of 4 seeds: 31 min for ZD39 on an idle 2-core machine, 180-440 s
-// per run, an hour or more with another job on the machine), for each variety, median of 3
+// (per variety 6 DEM runs of 4 seeds: 28 min for ZD39 at the bench's step of 0.3 on 2 cores
+// with a build beside it, 177-405 s per run; 31 min at the old 0.2 on an idle machine, an hour
+// or more with another job on the machine), for each variety, median of 3
 // replicates of 4 seeds on one row of the built-in bench on the DEM soil tray:
 // - the strip is wider (relative width) and more scattered (lateral SD) on the soil tray than
 //   on the bare belt, where seeds lie almost on a line;
