@@ -492,16 +492,17 @@ private:
   // several seeds on the soil the threads take whole windows (a window of a few thousand
   // active grains is too small to split well); with one, its bed uses all threads. An odd
   // window out would leave a thread idle while the last window steps alone (10 % of the
-  // default run's samples were libgomp's wait), so with 2 threads an odd count steps its last
-  // window split over both after the others went by pairs. A bed's result does not depend on
-  // its thread count (soil/bed/soil_bed.h), so neither does the twin's. A health error inside
-  // a thread is carried out and rethrown for the first seed.
+  // default run's samples were libgomp's wait), so the windows beyond whole rounds of one per
+  // thread (on 2 threads: the last of an odd count) step split over all threads. A bed's result
+  // does not depend on its thread count (soil/bed/soil_bed.h), so neither does the twin's. A health
+  // error inside a thread is carried out and rethrown for the first seed.
   void stepWindows(const std::vector<TrackedSeed*>& on_soil) {
     const int threads = options_.threads;
     const int count = static_cast<int>(on_soil.size());
+    // Windows left over from whole rounds of one per thread are split over all threads below.
     int whole_windows = count > 1 && threads > 1 ? count : 0;
-    if (threads == 2 && count > 1 && count % 2 == 1)
-      --whole_windows; // the last window is split over both threads below
+    if (whole_windows >= threads)
+      whole_windows -= whole_windows % threads;
     if (whole_windows > 0)
       stepWholeWindows(on_soil, whole_windows);
     for (std::size_t i = static_cast<std::size_t>(whole_windows); i < on_soil.size(); ++i) {
