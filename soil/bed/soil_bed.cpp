@@ -522,7 +522,7 @@ void SoilBed::Impl::rebuild() {
   // Contact histories survive the rebuild by the stable ids of their spheres.
   pair_history.assign(pair_count);
   pair_touching.assign(pair_count, 0);
-  pair_force.assign(pair_count, Vec3::Zero());
+  pair_force.assign(options.record_contact_forces ? pair_count : 0, Vec3::Zero());
   std::vector<std::uint8_t> used_listed(listed_pairs.size(), 0);
   std::vector<std::uint8_t> used_dormant(dormant_pairs.size(), 0);
   for (std::size_t i = 0; i < sphere_count; ++i) {
@@ -987,12 +987,15 @@ void SoilBed::Impl::storePairResults(std::size_t first, std::size_t last, std::s
   const std::uint32_t* __restrict partners = batch.sphere_j.data();
   const std::uint32_t* __restrict spills = spill_slot.data();
   std::uint8_t* __restrict touching = pair_touching.data();
+  const bool record_forces = options.record_contact_forces;
   for (std::size_t c = 0; c < count; ++c) {
     const std::uint32_t pair = pairs[c];
     touching[pair] = 1;
     const Vec3 force(force_x[c], force_y[c], force_z[c]);
     const Vec3 torque_j(torque_j_x[c], torque_j_y[c], torque_j_z[c]);
-    pair_force[pair] = force;
+    if (record_forces) {
+      pair_force[pair] = force;
+    }
     if (spills[pair] == kNoSpill) {
       partner_force[partners[c]] += force;
       partner_torque[partners[c]] += torque_j;
@@ -1864,7 +1867,9 @@ std::vector<BedContact> SoilBed::contacts() const {
       contact.effective_radius = bed.spheres.radius[i] * bed.spheres.radius[j] /
                                  (bed.spheres.radius[i] + bed.spheres.radius[j]);
       contact.normal = separation.normalized();
-      contact.force = bed.pair_force[pair];
+      contact.force = bed.options.record_contact_forces
+                          ? bed.pair_force[pair]
+                          : Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
       contact.normal_force = contact.force.dot(contact.normal);
       found.push_back(contact);
     }

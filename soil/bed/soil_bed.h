@@ -63,6 +63,11 @@ struct SoilBedOptions {
   // it (which follows the force loop's split of the bodies). Below it waking a thread costs
   // more than it saves, and far more on a loaded machine. Results do not depend on it.
   std::size_t min_work_per_thread = 4096;
+  // Keep each touching pair's force for contacts(). Off, contacts() reports the pairs'
+  // geometry and NaN forces: the step reads none of them, and storing a 24-byte force per
+  // touching pair into an array as long as the neighbour list cost 5 % of the step at 200 000
+  // spheres (docs/soil.md, "Contact forces on request"). Results do not depend on it.
+  bool record_contact_forces = false;
 };
 
 enum class ParticleShape : std::uint8_t { Sphere, Clump3 };
@@ -132,9 +137,10 @@ struct BedContact {
   int wall = -1;              // wall index, or -1
   double overlap = 0.0;       // m
   double effective_radius = 0.0;
-  double normal_force = 0.0; // N, > 0 repulsive
+  // N, > 0 repulsive; for a pair of spheres NaN unless SoilBedOptions::record_contact_forces
+  double normal_force = 0.0;
   Vec3 normal = Vec3::UnitZ();
-  Vec3 force = Vec3::Zero(); // on sphere i
+  Vec3 force = Vec3::Zero(); // N, on sphere i; as normal_force
 };
 
 // Where the time of step() went (wall-clock seconds, accumulated since construction).
@@ -229,7 +235,7 @@ public:
   double translationalKineticEnergy() const;   // J
   double gravitationalPotentialEnergy() const; // - sum m g . x, J
   double maxParticleSpeed() const;             // m/s
-  std::vector<BedContact> contacts() const;    // touching pairs and wall contacts
+  std::vector<BedContact> contacts() const;    // touching pairs and wall contacts (BedContact)
   // Mean number of soil-soil contacts per sphere and per body (walls excluded).
   double contactsPerSphere() const;
   double contactsPerParticle() const;

@@ -179,7 +179,7 @@ public:
   PairHistories pair_history;
   std::vector<std::uint8_t> pair_touching;
   // The force on the listing sphere i of each touching listed pair, N (for contacts(); written
-  // in pair order, read by nothing in the step).
+  // in pair order, read by nothing in the step); empty unless options.record_contact_forces.
   std::vector<Vec3> pair_force;
   // Pair blocks: the in-play spheres in fixed runs, in-play indices
   // [block_start[b], block_start[b + 1]). Their length depends on the bed alone, never on the

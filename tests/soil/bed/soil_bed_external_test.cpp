@@ -291,7 +291,9 @@ TEST(SoilBedExternal, IntegratedSpheresAreTheMovingOnesWithRigidBodyVelocities) 
 // That sphere must be in play (held as boundary) so the two touch whenever they overlap; found as a
 // 0.2 mm overlap in the twin with an 8 mm tray patch, where the shell ignored the span.
 TEST(SoilBedExternal, ClumpAtTheEdgeOfTheActiveRegionTouchesTheSoilBeyondIt) {
-  SoilBed bed(SoilBedSettings{}, weightlessBox());
+  SoilBedOptions options;
+  options.record_contact_forces = true; // the test reads the pair's normal force
+  SoilBed bed(SoilBedSettings{}, weightlessBox(), options);
   const ClumpShape clump = makeThreeSphereClump(kRadius);
   // Identity orientation: the members lie in the x y plane; near = smallest x, far = largest.
   int near = 0;

@@ -120,6 +120,41 @@ TEST(SoilBed, SphereRestsOnTheFloorAtTheHertzStaticOverlap) {
   EXPECT_NEAR(overlap, expected, 1e-3 * expected);
 }
 
+// Two spheres stacked on the floor and left to settle: the pair's contact force carries the top
+// sphere's weight, when the bed records it, and recording it changes no bit of the state.
+SoilBed settledStack(bool record_contact_forces) {
+  SoilBedOptions options = hertzOptions(0.3, 0.5);
+  options.record_contact_forces = record_contact_forces;
+  SoilBed bed(hertzSettings(), closedBox(0.01, 0.01), options);
+  bed.addSphere(Vec3(0.005, 0.005, kRadius));
+  bed.addSphere(Vec3(0.005, 0.005, 3.0 * kRadius));
+  bed.steps(40000);
+  return bed;
+}
+
+TEST(SoilBed, RecordedPairForceCarriesTheWeightAboveAndChangesNoBit) {
+  const SoilBed recorded = settledStack(true);
+  const SoilBed unrecorded = settledStack(false);
+  EXPECT_EQ(recorded.stateHash(), unrecorded.stateHash());
+  const double top_weight = recorded.particleMass(recorded.particles().back().id) * 9.81;
+  const auto pairContact = [](const SoilBed& bed) {
+    for (const BedContact& contact : bed.contacts()) {
+      if (contact.wall < 0) {
+        return contact;
+      }
+    }
+    ADD_FAILURE() << "the two spheres must touch";
+    return BedContact{};
+  };
+  const BedContact pair = pairContact(recorded);
+  EXPECT_NEAR(pair.normal_force, top_weight, 1e-3 * top_weight);
+  // The force acts on sphere i: down if i is the lower sphere (sphere id = 4 x particle id).
+  const bool i_is_lower = recorded.particle(pair.sphere_i / 4).position.z() < 2.0 * kRadius;
+  EXPECT_NEAR(pair.force.z(), i_is_lower ? -top_weight : top_weight, 1e-3 * top_weight);
+  EXPECT_TRUE(std::isnan(pairContact(unrecorded).normal_force)) << "not recorded: no force";
+  EXPECT_EQ(pairContact(unrecorded).overlap, pair.overlap);
+}
+
 // The largest relative drift of the total energy over 1e5 steps of a conservative system
 // (e = 1, no friction, no rolling friction, Hertz: no plasticity, no adhesion): spheres and
 // clumps in a periodic box over the floor, under gravity, stepped at `rayleigh_fraction`.
