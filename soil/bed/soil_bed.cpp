@@ -970,7 +970,8 @@ static void pairTorques(std::size_t count, PairBatch& batch) {
 // Stage 4b: the pairs' forces and torques into the per-pair arrays (what sphere j gets) and the
 // sums over each listing sphere's pairs in list order (what sphere i gets), and the overlap
 // health check by the smallest pair index.
-void SoilBed::Impl::storePairResults(std::size_t first, std::size_t last, std::size_t count,
+void SoilBed::Impl::storePairResults(std::size_t first, std::size_t last,
+                                     std::uint32_t block_last_sphere, std::size_t count,
                                      PairBatch& batch, HealthFailure& failure) {
   pairTorques(count, batch);
   const HertzMindlinBatch& law = batch.law;
@@ -996,7 +997,10 @@ void SoilBed::Impl::storePairResults(std::size_t first, std::size_t last, std::s
     if (record_forces) {
       pair_force[pair] = force;
     }
-    if (spills[pair] == kNoSpill) {
+    // The partner's block decides, as in assignPairBlocks; comparing indices at hand instead
+    // of reading the pair's spill slot spares a load per touching pair from an array as long
+    // as the neighbour list.
+    if (partners[c] <= block_last_sphere) {
       partner_force[partners[c]] += force;
       partner_torque[partners[c]] += torque_j;
     } else {
@@ -1116,7 +1120,7 @@ void SoilBed::Impl::pairBlockForces(const SoilCall& soil_call, std::size_t begin
     const std::size_t count = collectTouchingPairs(first_pair, end_pair, batch);
     pairKinematics(count, first_pair, batch);
     pairLaw(soil_call, count, batch);
-    storePairResults(first, last, count, batch, failure);
+    storePairResults(first, last, in_play_spheres[end - 1], count, batch, failure);
     first = last;
   }
 }

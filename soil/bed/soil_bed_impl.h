@@ -133,8 +133,10 @@ public:
   void pairKinematics(std::size_t count, std::uint32_t first_pair, PairBatch& batch) const;
   template <class SoilCall>
   void pairLaw(const SoilCall& soil_call, std::size_t count, PairBatch& batch);
-  void storePairResults(std::size_t first, std::size_t last, std::size_t count, PairBatch& batch,
-                        HealthFailure& failure);
+  // block_last_sphere: the last sphere of the pair block being computed (a partner beyond it
+  // lies in a later block, so its reaction goes to its spill slot).
+  void storePairResults(std::size_t first, std::size_t last, std::uint32_t block_last_sphere,
+                        std::size_t count, PairBatch& batch, HealthFailure& failure);
   void assignPairBlocks();
   template <class SoilCall>
   void pairBlockForces(const SoilCall& soil_call, std::size_t begin, std::size_t end,
