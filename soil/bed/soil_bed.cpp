@@ -636,8 +636,6 @@ void SoilBed::Impl::assignPairBlocks() {
   forEachCrossingPair(
       [&](std::uint32_t pair, std::uint32_t partner) { spill_slot[pair] = fill[partner]++; });
   spill_reaction.assign(spill_offsets.back(), PairReaction{});
-  partner_force.assign(sphere_count, Vec3::Zero());
-  partner_torque.assign(sphere_count, Vec3::Zero());
 }
 
 // ---------------------------------------------------------------------------------------
@@ -1001,8 +999,8 @@ void SoilBed::Impl::storePairResults(std::size_t first, std::size_t last,
     // of reading the pair's spill slot spares a load per touching pair from an array as long
     // as the neighbour list.
     if (partners[c] <= block_last_sphere) {
-      partner_force[partners[c]] += force;
-      partner_torque[partners[c]] += torque_j;
+      batch.partner_force[partners[c] - batch.block_first_sphere] += force;
+      batch.partner_torque[partners[c] - batch.block_first_sphere] += torque_j;
     } else {
       spill_reaction[spills[pair]] = PairReaction{force, torque_j};
     }
@@ -1096,9 +1094,18 @@ void SoilBed::Impl::wallForces(const WallCall& wall_call, std::size_t slot,
 template <class SoilCall>
 void SoilBed::Impl::pairBlockForces(const SoilCall& soil_call, std::size_t begin, std::size_t end,
                                     PairBatch& batch, HealthFailure& failure) {
+  // The block's partner sums, by sphere index from the block's first sphere (in-play spheres
+  // ascend, but with an active region they need not be consecutive).
+  const std::uint32_t block_first_sphere = in_play_spheres[begin];
+  const std::size_t block_span = in_play_spheres[end - 1] - block_first_sphere + 1;
+  batch.block_first_sphere = block_first_sphere;
+  if (batch.partner_force.size() < block_span) {
+    batch.partner_force.resize(block_span);
+    batch.partner_torque.resize(block_span);
+  }
   for (std::size_t k = begin; k < end; ++k) {
-    partner_force[in_play_spheres[k]].setZero();
-    partner_torque[in_play_spheres[k]].setZero();
+    batch.partner_force[in_play_spheres[k] - block_first_sphere].setZero();
+    batch.partner_torque[in_play_spheres[k] - block_first_sphere].setZero();
   }
   std::size_t first = begin;
   while (first < end) {
@@ -1122,6 +1129,15 @@ void SoilBed::Impl::pairBlockForces(const SoilCall& soil_call, std::size_t begin
     pairLaw(soil_call, count, batch);
     storePairResults(first, last, in_play_spheres[end - 1], count, batch, failure);
     first = last;
+  }
+  // Every pair of the block is in: its partner sums are complete (later blocks add through
+  // spill slots), so each sphere's listed sums take them now, the first operation of
+  // gatherBodyForce's fixed order.
+  for (std::size_t k = begin; k < end; ++k) {
+    const std::uint32_t sphere = in_play_spheres[k];
+    listed_force[sphere] = listed_force[sphere] - batch.partner_force[sphere - block_first_sphere];
+    listed_torque[sphere] =
+        listed_torque[sphere] + batch.partner_torque[sphere - block_first_sphere];
   }
 }
 
@@ -1196,8 +1212,8 @@ void SoilBed::Impl::gatherBodyForce(std::uint32_t body) {
     if (spheres.role[sphere] != SphereRole::Moving) {
       continue;
     }
-    Vec3 sphere_force = listed_force[sphere] - partner_force[sphere];
-    Vec3 sphere_torque = listed_torque[sphere] + partner_torque[sphere];
+    Vec3 sphere_force = listed_force[sphere];
+    Vec3 sphere_torque = listed_torque[sphere];
     for (std::uint32_t k = spill_offsets[sphere]; k < spill_offsets[sphere + 1]; ++k) {
       sphere_force -= spill_reaction[k].force;
       sphere_torque += spill_reaction[k].torque_j;

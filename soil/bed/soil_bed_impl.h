@@ -81,6 +81,13 @@ struct PairBatch {
   std::vector<double> torque_j_x, torque_j_y, torque_j_z; // about the centre of j, N m
   std::vector<double> overlap_allowance; // m, max_overlap_fraction x the smaller radius
   HertzMindlinBatch law;                 // kinematics in, forces and springs out
+  // The pair block being computed: per sphere j of the block, at j - block_first_sphere, the
+  // sums of the reactions of the block's own pairs where j is the partner: the force on i (j
+  // gets minus it), N, and the torque about j's centre, N m. A block's worth stays in the
+  // thread's cache, where whole-bed arrays went through memory at every step.
+  std::uint32_t block_first_sphere = 0;
+  std::vector<Vec3> partner_force;
+  std::vector<Vec3> partner_torque;
 
   std::size_t capacity() const { return pair.size(); }
   void reserve(std::size_t pairs);
@@ -186,8 +193,9 @@ public:
   // Pair blocks: the in-play spheres in fixed runs, in-play indices
   // [block_start[b], block_start[b + 1]). Their length depends on the bed alone, never on the
   // thread count; a thread takes whole blocks. A pair whose partner j lies in the listing
-  // sphere's own block adds its reaction to j's block sums (partner_force, partner_torque) as
-  // it is computed, in pair order; a pair whose partner lies in a later block (partners are > i)
+  // sphere's own block adds its reaction to j's block sums (PairBatch::partner_force,
+  // partner_torque) as it is computed, in pair order, and at the block's end they are merged
+  // into j's listed sums; a pair whose partner lies in a later block (partners are > i)
   // stores it at j's spill slot, which gatherBodyForce reads. Either way every sum has an order
   // fixed by the blocks, so the thread count never changes a bit.
   std::vector<std::uint32_t> block_start;
@@ -198,12 +206,9 @@ public:
   std::vector<std::uint32_t> spill_slot;
   std::vector<std::uint32_t> spill_offsets;
   std::vector<PairReaction> spill_reaction; // zero while the pair does not touch
-  // Per sphere: the sums of the reactions of the block's own pairs where it is the partner j:
-  // the force on i (j gets minus it), N, and the torque about j's centre, N m.
-  std::vector<Vec3> partner_force;
-  std::vector<Vec3> partner_torque;
   // Per sphere: the sums of force and torque (about its centre) over the pairs it lists, in
-  // list order (the first part of gatherBodyForce's fixed order), written by the pair loop.
+  // list order, minus (for the torque: plus) its block sums as the partner j: the first part
+  // of gatherBodyForce's fixed order, written by the pair loop.
   std::vector<Vec3> listed_force;
   std::vector<Vec3> listed_torque;
   std::vector<PairBatch> pair_batches;     // one per thread
