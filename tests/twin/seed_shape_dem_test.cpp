@@ -11,6 +11,10 @@
 // (t = 2.5, 11 of 16 further) by the bench on 19 Dec 2026 on the patch poured before the soil
 // bed's pair blocks; +0.58 +- 0.19 mm (t = 3.1, 14 of 16 further; mean clump roll 1.36 mm) by
 // this test on 21 Dec on the patch poured since (docs/soil.md: the patch moves the rolls).
+// On 23-24 Dec, with type-C soil rolling and the strip bench's step of 0.3, it FAILS:
+// +0.31 +- 0.21 mm (t = 1.46); over 60 paired throws +0.34 +- 0.19 mm (t = 1.76). Left as it
+// was: its size is not chosen after seeing throws (docs/soil.md, "The active region and the
+// seed shape at the step of 0.3").
 
 #include "twin/doe/distributions.h"
 #include "twin/throw_ensemble.h"
