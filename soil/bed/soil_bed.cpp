@@ -968,8 +968,7 @@ static void pairTorques(std::size_t count, PairBatch& batch) {
 // Stage 4b: the pairs' forces and torques into the per-pair arrays (what sphere j gets) and the
 // sums over each listing sphere's pairs in list order (what sphere i gets), and the overlap
 // health check by the smallest pair index.
-void SoilBed::Impl::storePairResults(std::size_t first, std::size_t last,
-                                     std::uint32_t block_last_sphere, std::size_t count,
+void SoilBed::Impl::storePairResults(std::size_t first, std::size_t last, std::size_t count,
                                      PairBatch& batch, HealthFailure& failure) {
   pairTorques(count, batch);
   const HertzMindlinBatch& law = batch.law;
@@ -987,6 +986,8 @@ void SoilBed::Impl::storePairResults(std::size_t first, std::size_t last,
   const std::uint32_t* __restrict spills = spill_slot.data();
   std::uint8_t* __restrict touching = pair_touching.data();
   const bool record_forces = options.record_contact_forces;
+  const std::uint32_t block_first_sphere = batch.block_first_sphere;
+  const std::uint32_t block_last_sphere = batch.block_last_sphere;
   for (std::size_t c = 0; c < count; ++c) {
     const std::uint32_t pair = pairs[c];
     touching[pair] = 1;
@@ -999,8 +1000,8 @@ void SoilBed::Impl::storePairResults(std::size_t first, std::size_t last,
     // of reading the pair's spill slot spares a load per touching pair from an array as long
     // as the neighbour list.
     if (partners[c] <= block_last_sphere) {
-      batch.partner_force[partners[c] - batch.block_first_sphere] += force;
-      batch.partner_torque[partners[c] - batch.block_first_sphere] += torque_j;
+      batch.partner_force[partners[c] - block_first_sphere] += force;
+      batch.partner_torque[partners[c] - block_first_sphere] += torque_j;
     } else {
       spill_reaction[spills[pair]] = PairReaction{force, torque_j};
     }
@@ -1099,6 +1100,7 @@ void SoilBed::Impl::pairBlockForces(const SoilCall& soil_call, std::size_t begin
   const std::uint32_t block_first_sphere = in_play_spheres[begin];
   const std::size_t block_span = in_play_spheres[end - 1] - block_first_sphere + 1;
   batch.block_first_sphere = block_first_sphere;
+  batch.block_last_sphere = in_play_spheres[end - 1];
   if (batch.partner_force.size() < block_span) {
     batch.partner_force.resize(block_span);
     batch.partner_torque.resize(block_span);
@@ -1127,7 +1129,7 @@ void SoilBed::Impl::pairBlockForces(const SoilCall& soil_call, std::size_t begin
     const std::size_t count = collectTouchingPairs(first_pair, end_pair, batch);
     pairKinematics(count, first_pair, batch);
     pairLaw(soil_call, count, batch);
-    storePairResults(first, last, in_play_spheres[end - 1], count, batch, failure);
+    storePairResults(first, last, count, batch, failure);
     first = last;
   }
   // Every pair of the block is in: its partner sums are complete (later blocks add through

@@ -81,11 +81,14 @@ struct PairBatch {
   std::vector<double> torque_j_x, torque_j_y, torque_j_z; // about the centre of j, N m
   std::vector<double> overlap_allowance; // m, max_overlap_fraction x the smaller radius
   HertzMindlinBatch law;                 // kinematics in, forces and springs out
-  // The pair block being computed: per sphere j of the block, at j - block_first_sphere, the
-  // sums of the reactions of the block's own pairs where j is the partner: the force on i (j
-  // gets minus it), N, and the torque about j's centre, N m. A block's worth stays in the
-  // thread's cache, where whole-bed arrays went through memory at every step.
+  // The pair block being computed: its first and last sphere (a partner beyond the last lies in
+  // a later block, so its reaction goes to its spill slot) and, per sphere j of the block, at
+  // j - block_first_sphere, the sums of the reactions of the block's own pairs where j is the
+  // partner: the force on i (j gets minus it), N, and the torque about j's centre, N m. A
+  // block's worth stays in the thread's cache, where whole-bed arrays went through memory at
+  // every step.
   std::uint32_t block_first_sphere = 0;
+  std::uint32_t block_last_sphere = 0;
   std::vector<Vec3> partner_force;
   std::vector<Vec3> partner_torque;
 
@@ -140,10 +143,8 @@ public:
   void pairKinematics(std::size_t count, std::uint32_t first_pair, PairBatch& batch) const;
   template <class SoilCall>
   void pairLaw(const SoilCall& soil_call, std::size_t count, PairBatch& batch);
-  // block_last_sphere: the last sphere of the pair block being computed (a partner beyond it
-  // lies in a later block, so its reaction goes to its spill slot).
-  void storePairResults(std::size_t first, std::size_t last, std::uint32_t block_last_sphere,
-                        std::size_t count, PairBatch& batch, HealthFailure& failure);
+  void storePairResults(std::size_t first, std::size_t last, std::size_t count, PairBatch& batch,
+                        HealthFailure& failure);
   void assignPairBlocks();
   template <class SoilCall>
   void pairBlockForces(const SoilCall& soil_call, std::size_t begin, std::size_t end,
