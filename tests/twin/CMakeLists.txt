@@ -95,8 +95,9 @@ if(SEEDTWIN_BUILD_SLOW_TESTS)
   # leaves them out to stay under 20 minutes; README, Status). So does the throwing test on
   # both planes (five drops each on the rig's relief; 44 min on 2 shared cores), the
   # strip-width trend per variety (about an hour each on
-  # 2 cores) and the seed shape's direction on the grains (100 paired throws, about 2 hours;
-  # hence the 4-hour limit). The settled soil patch they share is built once, by a setup test.
+  # 2 cores), the seed shape's direction on the grains (100 paired throws, about 2 hours) and
+  # the active region against a fully dynamic window (100 paired throws, about 4 hours; hence
+  # the 6-hour limit). The settled soil patch they share is built once, by a setup test.
   add_executable(twin_physics_tests strip_twin_test.cpp)
   add_executable(twin_physics_long_tests strip_twin_long_test.cpp strip_width_trend_test.cpp
                                          seed_shape_dem_test.cpp throwing_physics_test.cpp)
@@ -107,7 +108,7 @@ if(SEEDTWIN_BUILD_SLOW_TESTS)
   gtest_discover_tests(twin_physics_tests DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS slow TIMEOUT 900 FIXTURES_REQUIRED twin_soil_patch)
   gtest_discover_tests(twin_physics_long_tests DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS long TIMEOUT 14400 FIXTURES_REQUIRED twin_soil_patch)
+    PROPERTIES LABELS long TIMEOUT 21600 FIXTURES_REQUIRED twin_soil_patch)
   add_test(NAME twin_soil_patch_setup
     COMMAND seedtwin -q run --set seeds.max_count=1 --set seeds.variety=SN42 --set run.time_limit_s=0.01
             --cache ${PROJECT_BINARY_DIR}/test-soil-cache --out ${PROJECT_BINARY_DIR}/test-soil-patch-out)

@@ -1,32 +1,93 @@
-// Claims (issue "strip-width twin", acceptance), minutes each on 2 cores (ctest label long):
+// Claims (issue "strip-width twin", acceptance), ctest label long:
 // - the active-region bed gives the same rest position (within 0.5 mm) and roll (within 5 %)
-//   as a fully dynamic bed;
-// - a soil run is reproducible bit for bit, with 1 and with 2 threads.
+//   as a fully dynamic bed (200 DEM throws on 2 threads: about 4 hours);
+// - a soil run is reproducible bit for bit, with 1 and with 2 threads (minutes).
+// A single oblique throw on 1 mm grains is chaotic: a speed changed by one part in a billion
+// moves its rest point by 0.4 mm and its roll by 6 % (docs/soil.md, "Active window"), so no
+// bed can meet 0.5 mm and 5 % throw by throw. The claim is made on the means over paired
+// throws (twin/throw_ensemble.h: throw k lands on the same grains in both arms), as an
+// equivalence test: the two-sided 95 % interval of each mean difference must lie inside the
+// limit. Until 23 Dec 2026 this test compared the one throw 0 (within the chaos floor, it
+// failed or passed by chance). Both arms throw into the twin's default window of 4 x 4
+// patches (64 mm): in the ensemble's cheaper 2 x 2 window (32 mm) a region of 2 seed diameters
+// already holds some 3 850 of the window's 4 700 grains, so there the two arms are nearly one
+// bed and their agreement proves little (found on 24 Dec 2026). Pre-registered on 24 Dec
+// 2026, 02:00, before any of its throws was run: throws 59-158, none of them seen (throws 0-58
+// were), 100 pairs. The size comes from the only spread measured, the 43 pairs of throws 16-58
+// in the 2 x 2 window at the step of 0.3 (roll -1.9 % +- 7.4 %, 95 %): 100 pairs give an
+// interval of about +-4.9 %, so the test can fail even with no bias, and a failure is
+// reported, not resized.
 
+#include "twin/doe/distributions.h"
+#include "twin/throw_ensemble.h"
 #include "twin_fixture.h"
 
+#include <cmath>
+#include <cstdio>
 #include <gtest/gtest.h>
+#include <string>
+#include <vector>
 
 namespace seedtwin {
 namespace {
 
 using testing::dropOneSeed;
 
+struct PairedMean {
+  double mean = 0.0;
+  double half_width_95 = 0.0; // two-sided 95 % Student t interval of the mean
+};
+
+PairedMean pairedMean(const std::vector<double>& differences) {
+  const double count = static_cast<double>(differences.size());
+  PairedMean result;
+  for (const double difference : differences)
+    result.mean += difference / count;
+  double variance = 0.0;
+  for (const double difference : differences)
+    variance += (difference - result.mean) * (difference - result.mean) / (count - 1.0);
+  result.half_width_95 = doe::tQuantile(0.975, count - 1.0) * std::sqrt(variance / count);
+  return result;
+}
+
 TEST(StripTwin, ActiveRegionGivesTheRestPositionOfAFullyDynamicBed) {
-  // An oblique throw, so the seed rolls and the comparison means something.
-  const StripRunResult active = dropOneSeed({}, 0.3, 2);
-  const StripRunResult full = dropOneSeed({"soil.active_radius_seed_diameters=100"}, 0.3, 2);
-  const SeedOutcome& a = active.seeds.at(0);
-  const SeedOutcome& f = full.seeds.at(0);
-  ASSERT_TRUE(a.settled && f.settled);
-  std::printf("active region: rest (%.3f, %.3f) mm, roll %.3f mm, %zu particles; full bed: rest "
-              "(%.3f, %.3f) mm, roll %.3f mm, %zu particles\n",
-              a.final_position.x() * 1e3, a.final_position.y() * 1e3, a.roll * 1e3,
-              active.statistics.active_particles_max, f.final_position.x() * 1e3,
-              f.final_position.y() * 1e3, f.roll * 1e3, full.statistics.active_particles_max);
-  EXPECT_GT(full.statistics.active_particles_max, 4 * active.statistics.active_particles_max);
-  EXPECT_LT((a.final_position.head<2>() - f.final_position.head<2>()).norm(), 0.5e-3);
-  EXPECT_NEAR(a.roll, f.roll, 0.05 * f.roll);
+  constexpr int kFirstThrow = 59; // throws 0-58 were seen before the test was sized
+  constexpr int kThrows = 100;
+  const std::vector<std::string> region = {"tray.window_tiles=4"};
+  const std::vector<std::string> fully_dynamic = {"tray.window_tiles=4",
+                                                  "soil.active_radius_seed_diameters=100"};
+  std::vector<double> roll_differences;       // active minus full, m
+  std::vector<double> rest_differences_along; // rest point, active minus full, m
+  std::vector<double> rest_differences_across;
+  double mean_full_roll = 0.0;
+  for (int k = kFirstThrow; k < kFirstThrow + kThrows; ++k) {
+    const StripRunResult active = runEnsembleThrow(region, k, testing::testPatches(), 2);
+    const StripRunResult full = runEnsembleThrow(fully_dynamic, k, testing::testPatches(), 2);
+    const SeedOutcome& a = active.seeds.at(0);
+    const SeedOutcome& f = full.seeds.at(0);
+    EXPECT_TRUE(a.settled && f.settled) << "throw " << k;
+    // The region must really be a fraction of the window for the comparison to mean anything.
+    EXPECT_GT(full.statistics.active_particles_max, 3 * active.statistics.active_particles_max);
+    roll_differences.push_back(a.roll - f.roll);
+    rest_differences_along.push_back(a.final_position.x() - f.final_position.x());
+    rest_differences_across.push_back(a.final_position.y() - f.final_position.y());
+    mean_full_roll += f.roll / kThrows;
+    std::printf("throw %d: roll active %.2f mm, full %.2f mm; rest points %.2f mm apart\n", k,
+                a.roll * 1e3, f.roll * 1e3,
+                (a.final_position.head<2>() - f.final_position.head<2>()).norm() * 1e3);
+  }
+  const PairedMean roll = pairedMean(roll_differences);
+  const PairedMean along = pairedMean(rest_differences_along);
+  const PairedMean across = pairedMean(rest_differences_across);
+  std::printf("roll, active minus full: %+.1f %% +- %.1f %% (95 %%) of the full bed's %.2f mm\n",
+              100.0 * roll.mean / mean_full_roll, 100.0 * roll.half_width_95 / mean_full_roll,
+              mean_full_roll * 1e3);
+  std::printf("rest point, active minus full: along %+.2f +- %.2f mm, across %+.2f +- %.2f mm\n",
+              along.mean * 1e3, along.half_width_95 * 1e3, across.mean * 1e3,
+              across.half_width_95 * 1e3);
+  EXPECT_LT(std::abs(roll.mean) + roll.half_width_95, 0.05 * mean_full_roll);
+  EXPECT_LT(std::abs(along.mean) + along.half_width_95, 0.5e-3);
+  EXPECT_LT(std::abs(across.mean) + across.half_width_95, 0.5e-3);
 }
 
 TEST(StripTwin, SameRunGivesTheSameBitsTwiceAndWithOneOrTwoThreads) {
