@@ -19,6 +19,7 @@
 // freedom). The size comes from throws 0-59 (paired spread 1.47 mm): 100 pairs resolve
 // +0.34 mm with about 75 % power, so a failure here is possible and would be reported.
 
+#include "paired_differences.h"
 #include "twin/doe/distributions.h"
 #include "twin/throw_ensemble.h"
 #include "twin_fixture.h"
@@ -47,16 +48,10 @@ TEST(SeedShapeOnTheDemSoil, TheEqualVolumeSphereRollsFurtherThanTheClumpOverPair
     std::printf("throw %d: roll clump %.2f mm, sphere %.2f mm\n", k, clump.roll * 1e3,
                 sphere.roll * 1e3);
   }
-  double mean = 0.0;
-  for (const double difference : roll_differences)
-    mean += difference / kThrows;
-  double variance = 0.0;
-  for (const double difference : roll_differences)
-    variance += (difference - mean) * (difference - mean) / (kThrows - 1);
-  const double standard_error = std::sqrt(variance / kThrows);
-  std::printf("sphere minus clump: %+.2f +- %.2f mm (t = %.2f)\n", mean * 1e3, standard_error * 1e3,
-              mean / standard_error);
-  EXPECT_GT(mean, one_sided_t95 * standard_error);
+  const testing::PairedDifferences paired = testing::pairedDifferences(roll_differences);
+  std::printf("sphere minus clump: %+.2f +- %.2f mm (t = %.2f)\n", paired.mean * 1e3,
+              paired.standard_error * 1e3, paired.mean / paired.standard_error);
+  EXPECT_GT(paired.mean, one_sided_t95 * paired.standard_error);
 }
 
 } // namespace

@@ -18,6 +18,7 @@
 // interval of about +-4.9 %, so the test can fail even with no bias, and a failure is
 // reported, not resized.
 
+#include "paired_differences.h"
 #include "twin/doe/distributions.h"
 #include "twin/throw_ensemble.h"
 #include "twin_fixture.h"
@@ -33,21 +34,9 @@ namespace {
 
 using testing::dropOneSeed;
 
-struct PairedMean {
-  double mean = 0.0;
-  double half_width_95 = 0.0; // two-sided 95 % Student t interval of the mean
-};
-
-PairedMean pairedMean(const std::vector<double>& differences) {
-  const double count = static_cast<double>(differences.size());
-  PairedMean result;
-  for (const double difference : differences)
-    result.mean += difference / count;
-  double variance = 0.0;
-  for (const double difference : differences)
-    variance += (difference - result.mean) * (difference - result.mean) / (count - 1.0);
-  result.half_width_95 = doe::tQuantile(0.975, count - 1.0) * std::sqrt(variance / count);
-  return result;
+// The two-sided 95 % Student t interval of a paired mean, as a half width.
+double halfWidth95(const testing::PairedDifferences& paired, int count) {
+  return doe::tQuantile(0.975, count - 1) * paired.standard_error;
 }
 
 TEST(StripTwin, ActiveRegionGivesTheRestPositionOfAFullyDynamicBed) {
@@ -76,18 +65,20 @@ TEST(StripTwin, ActiveRegionGivesTheRestPositionOfAFullyDynamicBed) {
                 a.roll * 1e3, f.roll * 1e3,
                 (a.final_position.head<2>() - f.final_position.head<2>()).norm() * 1e3);
   }
-  const PairedMean roll = pairedMean(roll_differences);
-  const PairedMean along = pairedMean(rest_differences_along);
-  const PairedMean across = pairedMean(rest_differences_across);
+  const testing::PairedDifferences roll = testing::pairedDifferences(roll_differences);
+  const testing::PairedDifferences along = testing::pairedDifferences(rest_differences_along);
+  const testing::PairedDifferences across = testing::pairedDifferences(rest_differences_across);
+  const double roll_half_width = halfWidth95(roll, kThrows);
+  const double along_half_width = halfWidth95(along, kThrows);
+  const double across_half_width = halfWidth95(across, kThrows);
   std::printf("roll, active minus full: %+.1f %% +- %.1f %% (95 %%) of the full bed's %.2f mm\n",
-              100.0 * roll.mean / mean_full_roll, 100.0 * roll.half_width_95 / mean_full_roll,
+              100.0 * roll.mean / mean_full_roll, 100.0 * roll_half_width / mean_full_roll,
               mean_full_roll * 1e3);
   std::printf("rest point, active minus full: along %+.2f +- %.2f mm, across %+.2f +- %.2f mm\n",
-              along.mean * 1e3, along.half_width_95 * 1e3, across.mean * 1e3,
-              across.half_width_95 * 1e3);
-  EXPECT_LT(std::abs(roll.mean) + roll.half_width_95, 0.05 * mean_full_roll);
-  EXPECT_LT(std::abs(along.mean) + along.half_width_95, 0.5e-3);
-  EXPECT_LT(std::abs(across.mean) + across.half_width_95, 0.5e-3);
+              along.mean * 1e3, along_half_width * 1e3, across.mean * 1e3, across_half_width * 1e3);
+  EXPECT_LT(std::abs(roll.mean) + roll_half_width, 0.05 * mean_full_roll);
+  EXPECT_LT(std::abs(along.mean) + along_half_width, 0.5e-3);
+  EXPECT_LT(std::abs(across.mean) + across_half_width, 0.5e-3);
 }
 
 TEST(StripTwin, SameRunGivesTheSameBitsTwiceAndWithOneOrTwoThreads) {
