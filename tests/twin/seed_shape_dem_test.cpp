@@ -18,6 +18,8 @@
 // throws 60-159, none of them seen, 100 pairs, one-sided 95 % (t > 1.660, 99 degrees of
 // freedom). The size comes from throws 0-59 (paired spread 1.47 mm): 100 pairs resolve
 // +0.34 mm with about 75 % power, so a failure here is possible and would be reported.
+// Measured on those throws by bench/active_region_ensemble (one thread, same throws; rows in
+// bench/results/ensemble_2026-12-24.csv): +0.79 +- 0.22 mm (t = 3.6, 63 of 100 further).
 
 #include "paired_differences.h"
 #include "twin/doe/distributions.h"
