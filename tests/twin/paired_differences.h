@@ -9,6 +9,7 @@
 namespace seedtwin::testing {
 
 struct PairedDifferences {
+  int count = 0;
   double mean = 0.0;
   double standard_error = 0.0;
 };
@@ -16,6 +17,7 @@ struct PairedDifferences {
 inline PairedDifferences pairedDifferences(const std::vector<double>& differences) {
   const double count = static_cast<double>(differences.size());
   PairedDifferences result;
+  result.count = static_cast<int>(differences.size());
   for (const double difference : differences)
     result.mean += difference / count;
   double variance = 0.0;

@@ -35,8 +35,8 @@ namespace {
 using testing::dropOneSeed;
 
 // The two-sided 95 % Student t interval of a paired mean, as a half width.
-double halfWidth95(const testing::PairedDifferences& paired, int count) {
-  return doe::tQuantile(0.975, count - 1) * paired.standard_error;
+double halfWidth95(const testing::PairedDifferences& paired) {
+  return doe::tQuantile(0.975, paired.count - 1) * paired.standard_error;
 }
 
 TEST(StripTwin, ActiveRegionGivesTheRestPositionOfAFullyDynamicBed) {
@@ -68,9 +68,9 @@ TEST(StripTwin, ActiveRegionGivesTheRestPositionOfAFullyDynamicBed) {
   const testing::PairedDifferences roll = testing::pairedDifferences(roll_differences);
   const testing::PairedDifferences along = testing::pairedDifferences(rest_differences_along);
   const testing::PairedDifferences across = testing::pairedDifferences(rest_differences_across);
-  const double roll_half_width = halfWidth95(roll, kThrows);
-  const double along_half_width = halfWidth95(along, kThrows);
-  const double across_half_width = halfWidth95(across, kThrows);
+  const double roll_half_width = halfWidth95(roll);
+  const double along_half_width = halfWidth95(along);
+  const double across_half_width = halfWidth95(across);
   std::printf("roll, active minus full: %+.1f %% +- %.1f %% (95 %%) of the full bed's %.2f mm\n",
               100.0 * roll.mean / mean_full_roll, 100.0 * roll_half_width / mean_full_roll,
               mean_full_roll * 1e3);
