@@ -43,7 +43,7 @@ StripRunResult throwOnce(const std::string& arm, double wide_radius,
                          bool on_default_patch) {
   std::vector<std::string> overrides;
   if (arm == "full") {
-    overrides.emplace_back("soil.active_radius_seed_diameters=100");
+    overrides.emplace_back(kFullyDynamicBedOverride);
   } else if (arm == "wide") {
     overrides.emplace_back("soil.active_radius_seed_diameters=" + std::to_string(wide_radius));
   }

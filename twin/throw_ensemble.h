@@ -13,6 +13,11 @@
 
 namespace seedtwin {
 
+// The override that makes the whole window dynamic: an active region of 100 seed diameters
+// (more than half a metre) covers any window the ensembles use, so every grain is integrated. The
+// "fully dynamic" arm of the active-region check (docs/soil.md) adds it to its overrides.
+inline constexpr const char* kFullyDynamicBedOverride = "soil.active_radius_seed_diameters=100";
+
 // Throw k: one seed of the layout's variety released 150 mm above the tray at
 // (250 + 0.37 k, 0.23 k) mm with 0.3 m/s along travel, landing flat (impact along its T axis;
 // the orientation drawn from random seed 5). Throw 0 is the long test's

@@ -43,8 +43,7 @@ TEST(StripTwin, ActiveRegionGivesTheRestPositionOfAFullyDynamicBed) {
   constexpr int kFirstThrow = 59; // throws 0-58 were seen before the test was sized
   constexpr int kThrows = 100;
   const std::vector<std::string> region = {"tray.window_tiles=4"};
-  const std::vector<std::string> fully_dynamic = {"tray.window_tiles=4",
-                                                  "soil.active_radius_seed_diameters=100"};
+  const std::vector<std::string> fully_dynamic = {"tray.window_tiles=4", kFullyDynamicBedOverride};
   std::vector<double> roll_differences;       // active minus full, m
   std::vector<double> rest_differences_along; // rest point, active minus full, m
   std::vector<double> rest_differences_across;
