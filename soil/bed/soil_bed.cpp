@@ -589,6 +589,7 @@ void SoilBed::Impl::rebuild() {
   for (ExternalBody& external : externals) {
     external.reference_position = external.state.position;
     external.reference_orientation = external.state.orientation;
+    external.reach.valid = false; // the grid and the sphere slots may have changed
   }
   rebuild_needed = false;
   ++timings.rebuilds;
@@ -1231,41 +1232,108 @@ void SoilBed::Impl::gatherBodyForce(std::uint32_t body) {
   bodies.torque[body] = torque;
 }
 
+// Lists the soil spheres and member spheres that can touch while the reach holds
+// (ExternalReach, soil_bed_impl.h). A member centre moves at most half the skin before the
+// reach is listed again and a soil sphere at most half the skin from its position now before
+// the next rebuild (which clears every reach), so a pair that is apart by more than the skin
+// plus both radii now cannot touch before then. The grid bins the positions of the last
+// rebuild, themselves within half the skin of the spheres' positions now, hence its wider
+// query.
+void SoilBed::Impl::listExternalReach(ExternalBody& external,
+                                      const std::vector<Vec3>& member_centres) {
+  const double skin = settings.verlet_skin;
+  // A rounding allowance far below any length of the contact (m).
+  constexpr double kRoundingAllowance = 1e-9;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> reachable; // (sphere, member)
+  for (std::uint32_t member = 0; member < member_centres.size(); ++member) {
+    const double member_radius = external.description.spheres[member].radius;
+    const Vec3 wrapped_centre = image.wrapped(member_centres[member]);
+    grid.forEachNear(
+        member_centres[member], member_radius + max_radius + 2.0 * skin, [&](std::uint32_t sphere) {
+          const double distance = image.shortest(wrapped_centre - spheres.position[sphere]).norm();
+          const double reach =
+              member_radius + spheres.radius[sphere] + 1.5 * skin + kRoundingAllowance;
+          if (distance <= reach) {
+            reachable.emplace_back(sphere, member);
+          }
+        });
+  }
+  std::sort(reachable.begin(), reachable.end(), [&](const auto& a, const auto& b) {
+    return spheres.id[a.first] != spheres.id[b.first] ? spheres.id[a.first] < spheres.id[b.first]
+                                                      : a.second < b.second;
+  });
+  reachable.erase(std::unique(reachable.begin(), reachable.end()), reachable.end());
+  ExternalReach& reach = external.reach;
+  reach.spheres.clear();
+  reach.members.clear();
+  reach.member_offsets.assign(1, 0);
+  for (const auto& [sphere, member] : reachable) {
+    if (reach.spheres.empty() || reach.spheres.back() != sphere) {
+      if (!reach.spheres.empty()) {
+        reach.member_offsets.push_back(static_cast<std::uint32_t>(reach.members.size()));
+      }
+      reach.spheres.push_back(sphere);
+    }
+    reach.members.push_back(member);
+  }
+  if (!reach.spheres.empty()) {
+    reach.member_offsets.push_back(static_cast<std::uint32_t>(reach.members.size()));
+  }
+  reach.position = external.state.position;
+  reach.orientation = external.state.orientation;
+  reach.valid = true;
+}
+
+// Whether no member centre can have moved more than half the skin since the reach was
+// listed: a turn by angle a moves a point at distance r from the centre of mass by at most
+// a r, and every member centre lies within the bounding radius.
+bool SoilBed::Impl::reachHolds(const ExternalBody& external, double half_skin) {
+  if (!external.reach.valid) {
+    return false;
+  }
+  const double turn = external.state.orientation.angularDistance(external.reach.orientation);
+  const double moved =
+      (external.state.position - external.reach.position).norm() + turn * external.bounding_radius;
+  return moved <= half_skin;
+}
+
 // External bodies, serially and in a fixed order: one contact per (body, soil sphere), at
 // the member sphere that overlaps that soil sphere most (docs/soil.md: no double stiffness
-// or adhesion where overlapping member spheres touch one soil particle).
+// or adhesion where overlapping member spheres touch one soil particle). The soil spheres
+// are those of the body's reach, in the order of their stable ids.
 void SoilBed::Impl::externalBodyForces() {
-  const double reach_margin = max_radius + 0.5 * settings.verlet_skin;
-  std::vector<std::uint32_t> candidates;
   std::vector<Vec3> member_centres;
+  std::vector<Vec3> wrapped_centres;
   for (ExternalBody& external : externals) {
     if (!external.alive) {
       continue;
     }
     const Eigen::Matrix3d rotation = external.state.orientation.toRotationMatrix();
     member_centres.clear();
-    candidates.clear();
+    wrapped_centres.clear();
     for (const ExternalSphere& member : external.description.spheres) {
       member_centres.push_back(external.state.position + rotation * member.centre);
-      grid.forEachNear(member_centres.back(), member.radius + reach_margin,
-                       [&](std::uint32_t sphere) { candidates.push_back(sphere); });
+      // Wrapped first: a seed may be any number of periods away from the soil patch.
+      wrapped_centres.push_back(image.wrapped(member_centres.back()));
     }
-    std::sort(candidates.begin(), candidates.end(),
-              [&](std::uint32_t a, std::uint32_t b) { return spheres.id[a] < spheres.id[b]; });
-    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    if (!reachHolds(external, 0.5 * settings.verlet_skin)) {
+      listExternalReach(external, member_centres);
+    }
+    const ExternalReach& reach = external.reach;
 
     std::vector<std::pair<std::uint32_t, ContactHistory>> touched;
     Vec3 force_sum = Vec3::Zero();
     Vec3 torque_sum = Vec3::Zero();
-    for (std::uint32_t sphere : candidates) {
+    for (std::size_t k = 0; k < reach.spheres.size(); ++k) {
+      const std::uint32_t sphere = reach.spheres[k];
       const double radius_s = spheres.radius[sphere];
       int deepest = -1;
       double deepest_overlap = 0.0;
       Vec3 deepest_separation = Vec3::Zero();
-      for (std::size_t member = 0; member < member_centres.size(); ++member) {
-        // Wrapped first: a seed may be any number of periods away from the soil patch.
-        const Vec3 separation =
-            image.shortest(image.wrapped(member_centres[member]) - spheres.position[sphere]);
+      for (std::uint32_t slot = reach.member_offsets[k]; slot < reach.member_offsets[k + 1];
+           ++slot) {
+        const std::uint32_t member = reach.members[slot];
+        const Vec3 separation = image.shortest(wrapped_centres[member] - spheres.position[sphere]);
         const double overlap =
             external.description.spheres[member].radius + radius_s - separation.norm();
         if (overlap > deepest_overlap) {

@@ -28,6 +28,21 @@ struct PairReaction {
   Vec3 torque_j = Vec3::Zero(); // about the centre of sphere j, N m
 };
 
+// The soil spheres an external body can touch until its reach is listed again, each with the
+// member spheres that can reach it. Listed from the cell grid with a margin of the Verlet
+// skin, so that it holds while the soil spheres stay within half the skin of the grid's
+// positions (until the next rebuild) and the body's members within half the skin of `pose`:
+// the per-step force pass then looks at a few members of a few hundred spheres instead of
+// querying the grid for every member sphere and sorting the result at every step.
+struct ExternalReach {
+  bool valid = false;           // cleared at every rebuild
+  Vec3 position = Vec3::Zero(); // the body's pose when listed
+  Quaternion orientation = Quaternion::Identity();
+  std::vector<std::uint32_t> spheres;        // soil sphere slots, ascending by stable id
+  std::vector<std::uint32_t> member_offsets; // members of spheres[k]: [offsets[k], offsets[k+1])
+  std::vector<std::uint32_t> members;        // member sphere indices, ascending per sphere
+};
+
 struct ExternalBody {
   ExternalBodyDescription description;
   EepaLaw law;
@@ -46,6 +61,7 @@ struct ExternalBody {
   // so that step does not move the body.
   bool state_at_step_end = false;
   bool alive = true;
+  ExternalReach reach;
 };
 
 // The first failed health check of a step, by the smallest index, so the message does not
@@ -155,6 +171,8 @@ public:
   // Called in pairAndWallForces' parallel region, after every pair and wall result is stored.
   void gatherBodyForce(std::uint32_t body);
   void externalBodyForces();
+  void listExternalReach(ExternalBody& external, const std::vector<Vec3>& member_centres);
+  static bool reachHolds(const ExternalBody& external, double half_skin);
   void kickBody(std::uint32_t body, double half_step);
   void kick(double half_step);
   double kickAndDrift();

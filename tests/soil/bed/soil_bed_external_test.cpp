@@ -18,6 +18,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace seedtwin::soil {
 namespace {
@@ -396,6 +397,61 @@ std::string healthMessage(SoilBed& bed, int steps) {
     return error.what();
   }
   return "";
+}
+
+// The bed lists the soil spheres a body can reach once and keeps the list while the body's
+// members move less than half the skin (soil_bed_impl.h, ExternalReach). A body that glides,
+// turns, dips and now and then jumps over a layer of held soil spheres must at every step
+// touch exactly the spheres that one of its members overlaps, counted here by brute force.
+TEST(SoilBedExternal, ABodyMovingOverTheSoilTouchesExactlyTheParticlesItOverlaps) {
+  SoilBed bed(SoilBedSettings{}, weightlessBox());
+  std::vector<Vec3> soil;
+  constexpr double kSpacing = 1.1e-3; // m, a 0.1 mm gap between neighbours
+  for (int i = 0; i < 17; ++i) {
+    for (int j = 0; j < 17; ++j) {
+      soil.emplace_back(1e-3 + kSpacing * i, 1e-3 + kSpacing * j, 1e-3);
+      bed.addSphere(soil.back(), Vec3::Zero(), true);
+    }
+  }
+  // Three members whose lowest points lie at one height, 2.5 mm below the body's centre.
+  const std::vector<ExternalSphere> members = {{Vec3(-2.5e-3, 0, -0.5e-3), 2e-3},
+                                               {Vec3::Zero(), 2.5e-3},
+                                               {Vec3(2.5e-3, 0.4e-3, -0.5e-3), 2e-3}};
+  const double soil_top = 1e-3 + kRadius;
+  const auto poseAt = [&](int step) {
+    ExternalBodyState state;
+    // Gliding 0.03 mm and turning 0.004 rad per step (a member moves up to 0.04 mm, so the
+    // reach holds for two to three steps), dipping 0.02-0.08 mm into the layer, and jumping
+    // 0.25 mm (beyond half the 0.2 mm skin) every 40 steps.
+    const double depth = 0.05e-3 + 0.03e-3 * std::sin(0.05 * step);
+    const double jumps = 0.25e-3 * (step / 40);
+    state.position =
+        Vec3(6e-3 + 0.03e-3 * step + jumps, 7e-3 + 0.011e-3 * step, soil_top + 2.5e-3 - depth);
+    state.orientation = Quaternion(Eigen::AngleAxisd(0.004 * step, Vec3::UnitZ()));
+    return state;
+  };
+  const ExternalBodyId id = bed.addExternalBody(seedBody(members), poseAt(0));
+  int changes = 0;
+  int previous_count = -1;
+  for (int step = 0; step < 250; ++step) {
+    const ExternalBodyState state = poseAt(step);
+    bed.setExternalBodyStateAtStepEnd(id, state);
+    bed.step();
+    int overlapped = 0;
+    for (const Vec3& centre : soil) {
+      bool touches = false;
+      for (const ExternalSphere& member : members) {
+        const Vec3 member_centre = state.position + state.orientation * member.centre;
+        touches = touches || (member_centre - centre).norm() < member.radius + kRadius;
+      }
+      overlapped += touches ? 1 : 0;
+    }
+    ASSERT_EQ(bed.externalBodyReport(id).contacts, overlapped) << "step " << step;
+    changes += previous_count >= 0 && overlapped != previous_count ? 1 : 0;
+    previous_count = overlapped;
+  }
+  // The path must really bring spheres in and out of reach.
+  EXPECT_GT(changes, 30);
 }
 
 TEST(SoilBedExternal, DeepInitialOverlapStopsTheRunNamingParticleStepCauseAndRemedy) {
