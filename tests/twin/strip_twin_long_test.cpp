@@ -39,6 +39,10 @@ double halfWidth95(const testing::PairedDifferences& paired) {
   return doe::tQuantile(0.975, paired.count - 1) * paired.standard_error;
 }
 
+// Its 100 throws, run by bench/active_region_ensemble on 24 Dec 2026 (the bench throws what
+// this test throws): the roll assertion fails (+5.2 % +- 5.1 %, reaching 10.2 % against 5 %),
+// the rest-point assertions pass (0.33 and 0.28 mm against 0.5 mm). docs/soil.md, "The active
+// region in the twin's own window". Kept as it was registered: the model must change.
 TEST(StripTwin, ActiveRegionGivesTheRestPositionOfAFullyDynamicBed) {
   constexpr int kFirstThrow = 59; // throws 0-58 were seen before the test was sized
   constexpr int kThrows = 100;
