@@ -1233,21 +1233,21 @@ void SoilBed::Impl::gatherBodyForce(std::uint32_t body) {
 }
 
 // Lists the soil spheres and member spheres that can touch while the reach holds
-// (ExternalReach, soil_bed_impl.h). A member centre moves at most half the skin before the
-// reach is listed again and a soil sphere at most half the skin from its position now before
-// the next rebuild (which clears every reach), so a pair that is apart by more than the skin
-// plus both radii now cannot touch before then. The grid bins the positions of the last
-// rebuild, themselves within half the skin of the spheres' positions now, hence its wider
-// query.
+// (ExternalReach, soil_bed_impl.h). Until the reach is listed again a member centre moves at
+// most half the skin; until the next rebuild (which clears every reach) a soil sphere stays
+// within half the skin of its position at the last rebuild, so within one skin of where it is
+// now. A pair apart by more than both radii plus 1.5 skins now cannot touch before then. The
+// grid bins the last rebuild's positions, another half skin away, hence the query of 2 skins.
 void SoilBed::Impl::listExternalReach(ExternalBody& external,
-                                      const std::vector<Vec3>& member_centres) {
+                                      const std::vector<Vec3>& member_centres,
+                                      const std::vector<Vec3>& wrapped_centres) {
   const double skin = settings.verlet_skin;
   // A rounding allowance far below any length of the contact (m).
   constexpr double kRoundingAllowance = 1e-9;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> reachable; // (sphere, member)
   for (std::uint32_t member = 0; member < member_centres.size(); ++member) {
     const double member_radius = external.description.spheres[member].radius;
-    const Vec3 wrapped_centre = image.wrapped(member_centres[member]);
+    const Vec3& wrapped_centre = wrapped_centres[member];
     grid.forEachNear(
         member_centres[member], member_radius + max_radius + 2.0 * skin, [&](std::uint32_t sphere) {
           const double distance = image.shortest(wrapped_centre - spheres.position[sphere]).norm();
@@ -1266,35 +1266,33 @@ void SoilBed::Impl::listExternalReach(ExternalBody& external,
   ExternalReach& reach = external.reach;
   reach.spheres.clear();
   reach.members.clear();
-  reach.member_offsets.assign(1, 0);
+  reach.member_offsets.clear();
   for (const auto& [sphere, member] : reachable) {
     if (reach.spheres.empty() || reach.spheres.back() != sphere) {
-      if (!reach.spheres.empty()) {
-        reach.member_offsets.push_back(static_cast<std::uint32_t>(reach.members.size()));
-      }
       reach.spheres.push_back(sphere);
+      reach.member_offsets.push_back(static_cast<std::uint32_t>(reach.members.size()));
     }
     reach.members.push_back(member);
   }
-  if (!reach.spheres.empty()) {
-    reach.member_offsets.push_back(static_cast<std::uint32_t>(reach.members.size()));
-  }
+  reach.member_offsets.push_back(static_cast<std::uint32_t>(reach.members.size()));
   reach.position = external.state.position;
   reach.orientation = external.state.orientation;
   reach.valid = true;
 }
 
-// Whether no member centre can have moved more than half the skin since the reach was
-// listed: a turn by angle a moves a point at distance r from the centre of mass by at most
-// a r, and every member centre lies within the bounding radius.
+// An upper bound on how far any point of an external body has moved since it was at
+// (position, orientation), m: a turn by angle a moves a point at distance r from the centre
+// of mass by at most a r, and the body lies within its bounding radius.
+double SoilBed::Impl::movedSince(const ExternalBody& external, const Vec3& position,
+                                 const Quaternion& orientation) {
+  const double turn = external.state.orientation.angularDistance(orientation);
+  return (external.state.position - position).norm() + turn * external.bounding_radius;
+}
+
+// Whether no member centre can have moved more than half the skin since the reach was listed.
 bool SoilBed::Impl::reachHolds(const ExternalBody& external, double half_skin) {
-  if (!external.reach.valid) {
-    return false;
-  }
-  const double turn = external.state.orientation.angularDistance(external.reach.orientation);
-  const double moved =
-      (external.state.position - external.reach.position).norm() + turn * external.bounding_radius;
-  return moved <= half_skin;
+  return external.reach.valid &&
+         movedSince(external, external.reach.position, external.reach.orientation) <= half_skin;
 }
 
 // External bodies, serially and in a fixed order: one contact per (body, soil sphere), at
@@ -1317,7 +1315,7 @@ void SoilBed::Impl::externalBodyForces() {
       wrapped_centres.push_back(image.wrapped(member_centres.back()));
     }
     if (!reachHolds(external, 0.5 * settings.verlet_skin)) {
-      listExternalReach(external, member_centres);
+      listExternalReach(external, member_centres, wrapped_centres);
     }
     const ExternalReach& reach = external.reach;
 
@@ -1588,10 +1586,8 @@ void SoilBed::Impl::step() {
           rotated(external.state.orientation, dt * external.state.angular_velocity);
     }
     if (active_distance > 0.0) {
-      const double turn =
-          external.state.orientation.angularDistance(external.reference_orientation);
-      const double moved = (external.state.position - external.reference_position).norm() +
-                           turn * external.bounding_radius;
+      const double moved =
+          movedSince(external, external.reference_position, external.reference_orientation);
       external_moved = external_moved || moved > 0.5 * settings.verlet_skin;
     }
   }

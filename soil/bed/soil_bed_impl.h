@@ -31,7 +31,8 @@ struct PairReaction {
 // The soil spheres an external body can touch until its reach is listed again, each with the
 // member spheres that can reach it. Listed from the cell grid with a margin of the Verlet
 // skin, so that it holds while the soil spheres stay within half the skin of the grid's
-// positions (until the next rebuild) and the body's members within half the skin of `pose`:
+// positions (until the next rebuild) and the body's members within half the skin of where
+// they were when listed (`position`, `orientation`):
 // the per-step force pass then looks at a few members of a few hundred spheres instead of
 // querying the grid for every member sphere and sorting the result at every step.
 struct ExternalReach {
@@ -171,7 +172,10 @@ public:
   // Called in pairAndWallForces' parallel region, after every pair and wall result is stored.
   void gatherBodyForce(std::uint32_t body);
   void externalBodyForces();
-  void listExternalReach(ExternalBody& external, const std::vector<Vec3>& member_centres);
+  void listExternalReach(ExternalBody& external, const std::vector<Vec3>& member_centres,
+                         const std::vector<Vec3>& wrapped_centres);
+  static double movedSince(const ExternalBody& external, const Vec3& position,
+                           const Quaternion& orientation);
   static bool reachHolds(const ExternalBody& external, double half_skin);
   void kickBody(std::uint32_t body, double half_step);
   void kick(double half_step);
