@@ -10,8 +10,8 @@
 // Throw k: SN42 released 150 mm above the tray with 0.3 m/s along travel, landing flat, its
 // release point shifted by (0.37 k, 0.23 k) mm so that each throw meets another arrangement of
 // grains; the same k lands on the same grains in every arm (twin/throw_ensemble.h). Arm `active`:
-// the layout's default active region (2 seed diameters since 19 Dec 2026; the rows of
-// bench/results/active_region_ensemble_2026-12-18.csv were made at the earlier 1.5, which is
+// the layout's default active region (3 seed diameters since 24 Dec 2026, 2 from 19 Dec; the rows
+// of bench/results/active_region_ensemble_2026-12-18.csv were made at the earlier 1.5, which is
 // `--arm wide --radius 1.5` now); arm `full`: every grain of the 2 x 2-tile window integrated; arm
 // `wide`: an active region of --radius seed diameters. One thread per run; run the arms as
 // separate processes. One CSV row per throw, written when it ends. Every arm runs on the one

@@ -49,10 +49,13 @@ struct SoilBedSettings {
   // (174 active grains) let it roll 82.7 mm, 1.5 diameters (2224 grains, 4x the cost)
   // 16.7 mm, because a thin active layer over a fixed shell cannot form the crater that stops
   // the seed. Over 16 paired throws (docs/soil.md, "Active window") 1.5 diameters still rolls
-  // 31 % further than a fully dynamic window and rests 1.9 mm further along travel; at 2
-  // diameters (about 80 % of a 2 x 2-tile window's grains) no bias is found: +3 % +- 13 %,
-  // rest point within 0.05 mm. Hence 2, at 1.7x the cost of 1.5.
-  double active_radius_seed_diameters = 2.0; // 1
+  // 31 % further than a fully dynamic window and rests 1.9 mm further along travel. In the
+  // twin's 4 x 4-tile window, over the 100 pre-registered throws of the long test
+  // (docs/soil.md, "The active region in the twin's own window"), 2 diameters still rolls
+  // +5.2 % +- 5.1 % (95 %) further (the held shell is stiffer than soil that gives) and 3
+  // diameters +1.0 % +- 3.8 %, rest point within 0.03 +- 0.19 mm: inside the 5 % and
+  // 0.5 mm. Hence 3 (since 24 Dec 2026), at 1.6x the cost per throw of 2 (93 against 57 s).
+  double active_radius_seed_diameters = 3.0; // 1
   double settle_kinetic_energy = 1.0e-12;    // J per particle, bed counts as settled below it
   // Health check: an overlap above this fraction of the smaller radius stops the run (too
   // large a step or overlapping initial particles). EEPA soil under a seed impact stays
