@@ -13,7 +13,9 @@
 // the layout's default active region (3 seed diameters since 24 Dec 2026, 2 from 19 Dec; the rows
 // of bench/results/active_region_ensemble_2026-12-18.csv were made at the earlier 1.5, which is
 // `--arm wide --radius 1.5` now); arm `full`: every grain of the 2 x 2-tile window integrated; arm
-// `wide`: an active region of --radius seed diameters. One thread per run; run the arms as
+// `wide`: an active region of --radius seed diameters. At 3 diameters the region covers the
+// whole 2 x 2 window, so `active` and `full` are one bed there: compare them with
+// `--set tray.window_tiles=4` (the twin's window). One thread per run; run the arms as
 // separate processes. One CSV row per throw, written when it ends. Every arm runs on the one
 // cached settled patch the tray is tiled with, so the ensemble resolves an effect on that
 // patch; the arrangement of another pour moves the rolls several fold (docs/soil.md, "The

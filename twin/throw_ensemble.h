@@ -20,12 +20,15 @@ inline constexpr const char* kFullyDynamicBedOverride = "soil.active_radius_seed
 
 // Throw k: one seed of the layout's variety released 150 mm above the tray at
 // (250 + 0.37 k, 0.23 k) mm with 0.3 m/s along travel, landing flat (impact along its T axis;
-// the orientation drawn from random seed 5). Throw 0 is the long test's
-// StripTwin.ActiveRegionGivesTheRestPositionOfAFullyDynamicBed.
+// the orientation drawn from random seed 5). The long test
+// StripTwin.ActiveRegionGivesTheRestPositionOfAFullyDynamicBed throws 59-158 (until 23 Dec
+// 2026 it threw throw 0 alone).
 PlannedSeed ensembleThrow(int throw_index);
 
 // Runs throw k of the built-in bench with `overrides` on top of the ensemble's own (a 1.5 s
-// time limit and a 2 x 2-tile window, 32 mm, so each throw takes one to two minutes).
+// time limit and a 2 x 2-tile window, 32 mm, so each throw takes one to two minutes). At the
+// default active region of 3 seed diameters the region covers that whole window: an arm that
+// compares regions must add "tray.window_tiles=4" (the twin's window), as the long test does.
 StripRunResult runEnsembleThrow(const std::vector<std::string>& overrides, int throw_index,
                                 const PatchProvider& patches, int threads);
 

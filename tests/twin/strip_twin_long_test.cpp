@@ -1,6 +1,6 @@
 // Claims (issue "strip-width twin", acceptance), ctest label long:
 // - the active-region bed gives the same rest position (within 0.5 mm) and roll (within 5 %)
-//   as a fully dynamic bed (200 DEM throws on 2 threads: about 4 hours);
+//   as a fully dynamic bed (200 DEM throws on 2 threads: about 5 hours at 3 diameters);
 // - a soil run is reproducible bit for bit, with 1 and with 2 threads (minutes).
 // A single oblique throw on 1 mm grains is chaotic: a speed changed by one part in a billion
 // moves its rest point by 0.4 mm and its roll by 6 % (docs/soil.md, "Active window"), so no
