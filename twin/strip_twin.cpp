@@ -489,8 +489,11 @@ private:
   }
 
   // Each seed on the soil has a window of its own, so the windows step independently. With
-  // several seeds on the soil the threads take whole windows (a window of a few thousand
-  // active grains is too small to split well); with one, its bed uses all threads. An odd
+  // several seeds on the soil the threads take whole windows (chosen when a region of 2 seed
+  // diameters held some 4 000 grains, too few to split well; at 3 diameters, some 8 000,
+  // stepping every window in turn on both threads was 3 % faster on a 2-seed run, same bits:
+  // docs/soil.md, "The twin's cost at 3 diameters"; not switched until the default run is
+  // timed both ways); with one, its bed uses all threads. An odd
   // window out would leave a thread idle while the last window steps alone (10 % of the
   // default run's samples were libgomp's wait), so the windows beyond whole rounds of one per
   // thread (on 2 threads: the last of an odd count) step split over all threads. A bed's result
