@@ -1,8 +1,8 @@
 // Claims (issue "strip-width twin", acceptance; paper section 5.4, Figures 17-18), label long
 // (per variety 6 DEM runs of 4 seeds and 6 bare-belt runs: at the 3-diameter active region on
-// 2 cores, SN42 68.6 min, JD17 46.5 min, ZD39 41.8 min, 235-986 s per DEM run; about half that
-// at 2 diameters), for each variety, median of 3 replicates of 4 seeds on one row of the
-// built-in bench on the DEM soil tray:
+// 2 cores, SN42 68.6 min, JD17 46.5 min, ZD39 41.8 min, 235-986 s per DEM run; ZD39 took
+// 27.7 min at 2 diameters), for each variety, median of 3 replicates of 4 seeds on one row of
+// the built-in bench on the DEM soil tray:
 // - the strip is wider (relative width) and more scattered (lateral SD) on the soil tray than
 //   on the bare belt, where seeds lie almost on a line;
 // - on the soil tray it is wider and more scattered at 1.57 m/s relative throwing speed
