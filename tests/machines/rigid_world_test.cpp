@@ -11,7 +11,7 @@
 namespace seedtwin::machines {
 namespace {
 
-constexpr double kGravity = 9.81;
+constexpr double kStandardGravity = 9.81;
 
 SeedBodyDescription sphereSeed(double radius, double density, double drop_height,
                                const BulletMaterial& material) {
@@ -116,9 +116,9 @@ TEST(RigidWorld, FreeSeedFallsWithGravity) {
     world.step(dt);
   const double time = steps * dt;
   // Semi-implicit Euler: v exact, position lags by g t dt / 2.
-  EXPECT_NEAR(world.state(seed).velocity.z(), -kGravity * time, 1e-9);
-  EXPECT_NEAR(world.state(seed).position.z(), 3e-3 + 1.0 - 0.5 * kGravity * time * time,
-              kGravity * time * dt);
+  EXPECT_NEAR(world.state(seed).velocity.z(), -kStandardGravity * time, 1e-9);
+  EXPECT_NEAR(world.state(seed).position.z(), 3e-3 + 1.0 - 0.5 * kStandardGravity * time * time,
+              kStandardGravity * time * dt);
 }
 
 } // namespace

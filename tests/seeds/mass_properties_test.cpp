@@ -14,11 +14,10 @@
 namespace seedtwin::seeds {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr double kDensity = 1200.0; // kg/m^3, a soybean's
 
 double sphereVolume(double radius) {
-  return 4.0 / 3.0 * kPi * radius * radius * radius;
+  return 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
 }
 
 double relativeError(double value, double reference) {
@@ -49,8 +48,8 @@ TEST(MassProperties, CountTheOverlapOfTwoSpheresOnce) {
                         {radius, radius}};
   const MassProperties properties = massProperties(body, kDensity);
 
-  const double lens_volume =
-      kPi * (4.0 * radius + separation) * std::pow(2.0 * radius - separation, 2) / 12.0;
+  const double lens_volume = std::numbers::pi * (4.0 * radius + separation) *
+                             std::pow(2.0 * radius - separation, 2) / 12.0;
   const double union_volume = 2.0 * sphereVolume(radius) - lens_volume;
   EXPECT_LT(relativeError(properties.volume, union_volume), 3e-4);
   EXPECT_GT(std::abs(properties.volume / (2.0 * sphereVolume(radius)) - 1.0), 0.1)
@@ -62,7 +61,7 @@ TEST(MassProperties, CountTheOverlapOfTwoSpheresOnce) {
   };
   const double cap_height = radius - 0.5 * separation;
   const double cap_axial_moment =
-      kDensity * kPi / 2.0 * (primitive(radius) - primitive(radius - cap_height));
+      kDensity * std::numbers::pi / 2.0 * (primitive(radius) - primitive(radius - cap_height));
   const double sphere_axial_moment = 0.4 * kDensity * sphereVolume(radius) * radius * radius;
   const double union_axial_moment = 2.0 * sphere_axial_moment - 2.0 * cap_axial_moment;
   EXPECT_LT(relativeError(properties.inertia(0, 0), union_axial_moment), 5e-4);

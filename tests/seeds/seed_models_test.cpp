@@ -15,7 +15,7 @@
 namespace seedtwin::seeds {
 namespace {
 
-constexpr double kDensity = 1200.0; // kg/m^3
+constexpr double kSeedDensity = 1200.0; // kg/m^3
 
 struct ShapeCase {
   const char* label;
@@ -38,7 +38,7 @@ void PrintTo(const ShapeCase& shape, std::ostream* out) {
 }
 
 SeedModel modelOf(const SeedAxes& axes, const SphereBody& spheres) {
-  return {SeedShapeModel::Clump13, axes, spheres, massProperties(spheres, kDensity)};
+  return {SeedShapeModel::Clump13, axes, spheres, massProperties(spheres, kSeedDensity)};
 }
 
 class SeedModelsForShape : public ::testing::TestWithParam<ShapeCase> {};

@@ -17,14 +17,14 @@ namespace seedtwin::diagnose {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kUndefined = std::numeric_limits<double>::quiet_NaN();
 // The smallest replicate SD of a statistic: a tenth of a millimetre, what the camera's 0.5 mm
 // per seed leaves of a mean over ~25 seeds.
 constexpr double kStatisticFloor = 1.0e-4;
 
 double mean(const std::vector<double>& values) {
   if (values.empty())
-    return kNaN;
+    return kUndefined;
   double sum = 0.0;
   for (double value : values)
     sum += value;
@@ -33,7 +33,7 @@ double mean(const std::vector<double>& values) {
 
 double standardDeviation(const std::vector<double>& values) {
   if (values.size() < 2)
-    return kNaN;
+    return kUndefined;
   const double centre = mean(values);
   double squares = 0.0;
   for (double value : values)

@@ -9,7 +9,7 @@ namespace seedtwin::doe {
 
 namespace {
 
-constexpr double kNotANumber = std::numeric_limits<double>::quiet_NaN();
+constexpr double kUndefined = std::numeric_limits<double>::quiet_NaN();
 
 bool validDof(double dof) {
   return std::isfinite(dof) && dof > 0.0;
@@ -23,7 +23,7 @@ bool validProbability(double probability) {
 
 double fUpperTailProbability(double f, double dof1, double dof2) {
   if (std::isnan(f) || !validDof(dof1) || !validDof(dof2))
-    return kNotANumber;
+    return kUndefined;
   if (f <= 0.0)
     return 1.0;
   if (std::isinf(f))
@@ -33,13 +33,13 @@ double fUpperTailProbability(double f, double dof1, double dof2) {
 
 double fQuantile(double probability, double dof1, double dof2) {
   if (!validProbability(probability) || !validDof(dof1) || !validDof(dof2))
-    return kNotANumber;
+    return kUndefined;
   return boost::math::quantile(boost::math::fisher_f(dof1, dof2), probability);
 }
 
 double tTwoSidedProbability(double t, double dof) {
   if (std::isnan(t) || !validDof(dof))
-    return kNotANumber;
+    return kUndefined;
   if (std::isinf(t))
     return 0.0;
   return 2.0 * boost::math::cdf(boost::math::complement(boost::math::students_t(dof), std::abs(t)));
@@ -47,7 +47,7 @@ double tTwoSidedProbability(double t, double dof) {
 
 double tQuantile(double probability, double dof) {
   if (!validProbability(probability) || !validDof(dof))
-    return kNotANumber;
+    return kUndefined;
   return boost::math::quantile(boost::math::students_t(dof), probability);
 }
 

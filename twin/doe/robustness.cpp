@@ -12,7 +12,7 @@ namespace seedtwin::doe {
 
 namespace {
 
-constexpr double kNotANumber = std::numeric_limits<double>::quiet_NaN();
+constexpr double kNotEstimable = std::numeric_limits<double>::quiet_NaN();
 
 std::vector<double> rowValues(const Eigen::MatrixXd& matrix, int row) {
   std::vector<double> values(static_cast<size_t>(matrix.cols()));
@@ -200,7 +200,7 @@ std::vector<RunDiagnostics> runDiagnostics(const RegressionFit& fit,
     run.residual = fit.residuals(i);
     run.leverage = fit.leverage(i);
     const double scale = fit.sigma * std::sqrt(1.0 - run.leverage);
-    run.internally_studentized = scale > 0.0 ? run.residual / scale : kNotANumber;
+    run.internally_studentized = scale > 0.0 ? run.residual / scale : kNotEstimable;
     const double r2 = run.internally_studentized * run.internally_studentized;
     const int external_dof = n - p - 1;
     if (external_dof >= 1 && std::isfinite(r2)) {
@@ -209,7 +209,7 @@ std::vector<RunDiagnostics> runDiagnostics(const RegressionFit& fit,
           remaining > 0.0 ? run.internally_studentized * std::sqrt(external_dof / remaining)
                           : std::copysign(std::numeric_limits<double>::infinity(), run.residual);
     } else {
-      run.externally_studentized = kNotANumber;
+      run.externally_studentized = kNotEstimable;
     }
     run.cooks_distance = r2 * run.leverage / (static_cast<double>(p) * (1.0 - run.leverage));
     diagnostics.push_back(run);

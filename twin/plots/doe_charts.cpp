@@ -14,17 +14,18 @@ namespace {
 
 constexpr double kWidth = 560.0; // px
 constexpr double kHeight = 420.0;
-constexpr double kLeft = 80.0;
-constexpr double kRight = 30.0;
-constexpr double kTop = 40.0;
-constexpr double kBottom = 55.0;
+constexpr double kDoeLeft = 80.0;
+constexpr double kDoeRight = 30.0;
+constexpr double kDoeTop = 40.0;
+constexpr double kDoeBottom = 55.0;
 
 void drawFrame(cairo_t* cr) {
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_set_line_width(cr, 1.0);
-  cairo_rectangle(cr, kLeft, kTop, kWidth - kLeft - kRight, kHeight - kTop - kBottom);
+  cairo_rectangle(cr, kDoeLeft, kDoeTop, kWidth - kDoeLeft - kDoeRight,
+                  kHeight - kDoeTop - kDoeBottom);
   cairo_stroke(cr);
 }
 
@@ -40,28 +41,28 @@ void writeParetoChart(const doe::StandardizedEffects& effects, const std::string
   for (const doe::StandardizedEffect& effect : sorted)
     largest = std::max(largest, std::isfinite(effect.t) ? std::abs(effect.t) : 0.0);
   const std::vector<double> ticks = niceTicks(0.0, std::max(largest, 1e-9));
-  const double plot_width = kWidth - kLeft - kRight;
-  const double plot_height = kHeight - kTop - kBottom;
-  auto px = [&](double t) { return kLeft + t / ticks.back() * plot_width; };
+  const double plot_width = kWidth - kDoeLeft - kDoeRight;
+  const double plot_height = kHeight - kDoeTop - kDoeBottom;
+  auto px = [&](double t) { return kDoeLeft + t / ticks.back() * plot_width; };
   const double bar_pitch = plot_height / static_cast<double>(std::max<size_t>(sorted.size(), 1));
   writePngAndSvg(
       kWidth, kHeight,
       [&](cairo_t* cr) {
         drawFrame(cr);
-        drawText(cr, kLeft, 24, title, 14);
+        drawText(cr, kDoeLeft, 24, title, 14);
         for (double tick : ticks) {
           cairo_set_source_rgb(cr, 0, 0, 0);
-          cairo_move_to(cr, px(tick), kTop + plot_height);
-          cairo_line_to(cr, px(tick), kTop + plot_height + 5);
+          cairo_move_to(cr, px(tick), kDoeTop + plot_height);
+          cairo_line_to(cr, px(tick), kDoeTop + plot_height + 5);
           cairo_stroke(cr);
-          drawText(cr, px(tick) - 8, kTop + plot_height + 18, fmt::format("{:g}", tick), 11);
+          drawText(cr, px(tick) - 8, kDoeTop + plot_height + 18, fmt::format("{:g}", tick), 11);
         }
-        drawText(cr, kLeft + 0.3 * plot_width, kHeight - 14, "standardized effect |t|", 12);
+        drawText(cr, kDoeLeft + 0.3 * plot_width, kHeight - 14, "standardized effect |t|", 12);
         for (size_t i = 0; i < sorted.size(); ++i) {
-          const double top = kTop + bar_pitch * (static_cast<double>(i) + 0.15);
+          const double top = kDoeTop + bar_pitch * (static_cast<double>(i) + 0.15);
           const double t = std::isfinite(sorted[i].t) ? std::abs(sorted[i].t) : 0.0;
           cairo_set_source_rgb(cr, 0.12, 0.47, 0.71);
-          cairo_rectangle(cr, kLeft, top, px(t) - kLeft, 0.7 * bar_pitch);
+          cairo_rectangle(cr, kDoeLeft, top, px(t) - kDoeLeft, 0.7 * bar_pitch);
           cairo_fill(cr);
           cairo_set_source_rgb(cr, 0, 0, 0);
           drawText(cr, 6, top + 0.45 * bar_pitch, sorted[i].term, 11);
@@ -70,11 +71,11 @@ void writeParetoChart(const doe::StandardizedEffects& effects, const std::string
           cairo_set_source_rgb(cr, 0.84, 0.15, 0.16);
           const double dashes[] = {6.0, 4.0};
           cairo_set_dash(cr, dashes, 2, 0);
-          cairo_move_to(cr, px(effects.critical_t), kTop);
-          cairo_line_to(cr, px(effects.critical_t), kTop + plot_height);
+          cairo_move_to(cr, px(effects.critical_t), kDoeTop);
+          cairo_line_to(cr, px(effects.critical_t), kDoeTop + plot_height);
           cairo_stroke(cr);
           cairo_set_dash(cr, nullptr, 0, 0);
-          drawText(cr, px(effects.critical_t) + 4, kTop + plot_height - 6,
+          drawText(cr, px(effects.critical_t) + 4, kDoeTop + plot_height - 6,
                    fmt::format("{:.3f} (p = 0.05)", effects.critical_t), 11);
         }
       },
@@ -136,13 +137,13 @@ void writeResponseContour(const doe::ResponseSurface& surface, const ContourPlot
   const std::vector<double> levels = niceTicks(lowest, highest, 8);
   const std::vector<double> x_ticks = niceTicks(plot.box.low[0], plot.box.high[0]);
   const std::vector<double> y_ticks = niceTicks(plot.box.low[1], plot.box.high[1]);
-  const double plot_width = kWidth - kLeft - kRight;
-  const double plot_height = kHeight - kTop - kBottom;
+  const double plot_width = kWidth - kDoeLeft - kDoeRight;
+  const double plot_height = kHeight - kDoeTop - kDoeBottom;
   auto px = [&](double x) {
-    return kLeft + (x - plot.box.low[0]) / (plot.box.high[0] - plot.box.low[0]) * plot_width;
+    return kDoeLeft + (x - plot.box.low[0]) / (plot.box.high[0] - plot.box.low[0]) * plot_width;
   };
   auto py = [&](double y) {
-    return kTop + plot_height -
+    return kDoeTop + plot_height -
            (y - plot.box.low[1]) / (plot.box.high[1] - plot.box.low[1]) * plot_height;
   };
   auto strokeLevel = [&](cairo_t* cr, double level) {
@@ -156,24 +157,24 @@ void writeResponseContour(const doe::ResponseSurface& surface, const ContourPlot
       kWidth, kHeight,
       [&](cairo_t* cr) {
         drawFrame(cr);
-        drawText(cr, kLeft, 24, plot.title, 14);
+        drawText(cr, kDoeLeft, 24, plot.title, 14);
         for (double tick : x_ticks)
           if (tick >= plot.box.low[0] - 1e-12 && tick <= plot.box.high[0] + 1e-12) {
-            cairo_move_to(cr, px(tick), kTop + plot_height);
-            cairo_line_to(cr, px(tick), kTop + plot_height + 5);
+            cairo_move_to(cr, px(tick), kDoeTop + plot_height);
+            cairo_line_to(cr, px(tick), kDoeTop + plot_height + 5);
             cairo_stroke(cr);
-            drawText(cr, px(tick) - 10, kTop + plot_height + 18, fmt::format("{:g}", tick), 11);
+            drawText(cr, px(tick) - 10, kDoeTop + plot_height + 18, fmt::format("{:g}", tick), 11);
           }
         for (double tick : y_ticks)
           if (tick >= plot.box.low[1] - 1e-12 && tick <= plot.box.high[1] + 1e-12) {
-            cairo_move_to(cr, kLeft - 5, py(tick));
-            cairo_line_to(cr, kLeft, py(tick));
+            cairo_move_to(cr, kDoeLeft - 5, py(tick));
+            cairo_line_to(cr, kDoeLeft, py(tick));
             cairo_stroke(cr);
-            drawText(cr, kLeft - 42, py(tick) + 4, fmt::format("{:g}", tick), 11);
+            drawText(cr, kDoeLeft - 42, py(tick) + 4, fmt::format("{:g}", tick), 11);
           }
-        drawText(cr, kLeft + 0.45 * plot_width, kHeight - 14, plot.factors[0], 12);
+        drawText(cr, kDoeLeft + 0.45 * plot_width, kHeight - 14, plot.factors[0], 12);
         cairo_save(cr);
-        cairo_translate(cr, 22, kTop + 0.6 * plot_height);
+        cairo_translate(cr, 22, kDoeTop + 0.6 * plot_height);
         cairo_rotate(cr, -M_PI / 2);
         drawText(cr, 0, 0, plot.factors[1], 12);
         cairo_restore(cr);
@@ -193,7 +194,7 @@ void writeResponseContour(const doe::ResponseSurface& surface, const ContourPlot
           cairo_set_source_rgb(cr, 0.84, 0.15, 0.16);
           cairo_set_line_width(cr, 2.5);
           strokeLevel(cr, plot.target);
-          drawText(cr, kLeft + 230, 24, fmt::format("thick line: the target {:g}", plot.target),
+          drawText(cr, kDoeLeft + 230, 24, fmt::format("thick line: the target {:g}", plot.target),
                    11);
         }
         cairo_set_source_rgb(cr, 0, 0, 0);
@@ -210,7 +211,7 @@ void writeResponseContour(const doe::ResponseSurface& surface, const ContourPlot
           drawText(cr, px(solution.factors[0]) + 6, py(solution.factors[1]) - 6,
                    std::to_string(s + 1), 11);
         }
-        drawText(cr, kLeft + 8, kTop + plot_height - 8, plot.response, 11);
+        drawText(cr, kDoeLeft + 8, kDoeTop + plot_height - 8, plot.response, 11);
       },
       png_path, svg_path);
 }

@@ -11,8 +11,8 @@ namespace seedtwin::plots {
 namespace {
 
 constexpr double kPixelsPerMillimetre = 28.0;
-constexpr double kPanelSize = 300.0; // px, each view's square
-constexpr double kMargin = 24.0;     // px
+constexpr double kPanelSize = 300.0;  // px, each view's square
+constexpr double kPanelMargin = 24.0; // px
 constexpr double kTitleHeight = 40.0;
 constexpr double kCaptionLine = 20.0;
 
@@ -97,23 +97,24 @@ void drawView(cairo_t* cr, const SeedModelDrawing& drawing, const View& view, do
 
 void writeSeedModelDrawing(const SeedModelDrawing& drawing, const std::filesystem::path& png_path,
                            const std::filesystem::path& svg_path) {
-  const double width = kMargin + kViews.size() * (kPanelSize + kMargin);
-  const double height = kTitleHeight + kPanelSize + kMargin +
-                        kCaptionLine * static_cast<double>(drawing.captions.size()) + kMargin;
+  const double width = kPanelMargin + kViews.size() * (kPanelSize + kPanelMargin);
+  const double height = kTitleHeight + kPanelSize + kPanelMargin +
+                        kCaptionLine * static_cast<double>(drawing.captions.size()) + kPanelMargin;
   writePngAndSvg(
       width, height,
       [&](cairo_t* cr) {
         cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);
         cairo_paint(cr);
         cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
-        drawText(cr, kMargin, 28.0, drawing.title, 18.0);
+        drawText(cr, kPanelMargin, 28.0, drawing.title, 18.0);
         for (std::size_t i = 0; i < kViews.size(); ++i)
           drawView(cr, drawing, kViews[i],
-                   kMargin + static_cast<double>(i) * (kPanelSize + kMargin), kTitleHeight);
-        double caption_y = kTitleHeight + kPanelSize + kMargin + 4.0;
+                   kPanelMargin + static_cast<double>(i) * (kPanelSize + kPanelMargin),
+                   kTitleHeight);
+        double caption_y = kTitleHeight + kPanelSize + kPanelMargin + 4.0;
         cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
         for (const std::string& caption : drawing.captions) {
-          drawText(cr, kMargin, caption_y, caption, 14.0);
+          drawText(cr, kPanelMargin, caption_y, caption, 14.0);
           caption_y += kCaptionLine;
         }
       },

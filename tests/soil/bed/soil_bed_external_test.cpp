@@ -23,7 +23,7 @@
 namespace seedtwin::soil {
 namespace {
 
-constexpr double kRadius = 0.5e-3;
+constexpr double kSoilRadius = 0.5e-3;
 
 BedDomain weightlessBox() {
   BedDomain domain;
@@ -71,18 +71,18 @@ TEST(SoilBedExternal, BodyPressedIntoAParticleFeelsTheVirginLoadingForceAndItsTo
   const double overlap = 20e-6;
   const Vec3 direction = Vec3(0.3, -0.2, 1.0).normalized(); // from the soil sphere to the member
   ExternalBodyState state;
-  state.position = soil + direction * (kRadius + member_radius - overlap) - member_offset;
+  state.position = soil + direction * (kSoilRadius + member_radius - overlap) - member_offset;
   const ExternalBodyId id = bed.addExternalBody(body, state);
   bed.step();
   const ExternalBodyReport report = bed.externalBodyReport(id);
-  const double effective_radius = kRadius * member_radius / (kRadius + member_radius);
+  const double effective_radius = kSoilRadius * member_radius / (kSoilRadius + member_radius);
   const double expected = 4.0 / 3.0 * effectiveYoungs(settings, body) *
                           std::sqrt(effective_radius) * std::pow(overlap, 1.5);
   EXPECT_EQ(report.contacts, 1);
   EXPECT_NEAR(report.last.force.norm(), expected, 1e-9 * expected);
   EXPECT_NEAR(report.last.force.normalized().dot(direction), 1.0, 1e-12);
   // Torque about the centre of mass of a force at the contact point.
-  const Vec3 contact_point = soil + direction * (kRadius - 0.5 * overlap);
+  const Vec3 contact_point = soil + direction * (kSoilRadius - 0.5 * overlap);
   const Vec3 torque = (contact_point - state.position).cross(report.last.force);
   EXPECT_LT((report.last.torque - torque).norm(), 1e-9 * torque.norm());
 }
@@ -95,13 +95,14 @@ TEST(SoilBedExternal, SoilGetsTheEqualAndOppositeImpulse) {
   const double member_radius = 3e-3;
   const double overlap = 10e-6;
   ExternalBodyState state;
-  state.position = soil + Vec3(0, 0, kRadius + member_radius - overlap);
+  state.position = soil + Vec3(0, 0, kSoilRadius + member_radius - overlap);
   const ExternalBodyDescription body = seedBody({{Vec3::Zero(), member_radius}});
   const ExternalBodyId id = bed.addExternalBody(body, state);
   // The force before the first step: the virgin-loading force of both bodies at rest.
-  const double first_force = 4.0 / 3.0 * effectiveYoungs(settings, body) *
-                             std::sqrt(kRadius * member_radius / (kRadius + member_radius)) *
-                             std::pow(overlap, 1.5);
+  const double first_force =
+      4.0 / 3.0 * effectiveYoungs(settings, body) *
+      std::sqrt(kSoilRadius * member_radius / (kSoilRadius + member_radius)) *
+      std::pow(overlap, 1.5);
   double impulse_on_body = 0.5 * first_force * bed.timeStep();
   double last_force = 0.0;
   for (int k = 0; k < 50; ++k) {
@@ -124,7 +125,7 @@ TEST(SoilBedExternal, OverlappingMemberSpheresMakeOneContactNotDoubleStiffness) 
     SoilBed bed(SoilBedSettings{}, weightlessBox());
     bed.addSphere(soil, Vec3::Zero(), true);
     ExternalBodyState state;
-    state.position = soil + Vec3(0, 0, kRadius + member_radius - 20e-6);
+    state.position = soil + Vec3(0, 0, kSoilRadius + member_radius - 20e-6);
     const ExternalBodyId id = bed.addExternalBody(seedBody(members), state);
     bed.step();
     return bed.externalBodyReport(id);
@@ -177,7 +178,7 @@ double restitutionDrivenFromOutside(bool at_step_end) {
   SoilBed bed(SoilBedSettings{}, weightlessBox());
   const Vec3 soil(0.01, 0.01, 0.01);
   const std::uint32_t grain = bed.addSphere(soil, Vec3::Zero(), true);
-  ExternalBodyDescription body = seedBody({{Vec3::Zero(), kRadius}});
+  ExternalBodyDescription body = seedBody({{Vec3::Zero(), kSoilRadius}});
   body.mass = bed.particleMass(grain);
   body.contact.restitution = 1.0;
   body.contact.plasticity_ratio = 0.0;
@@ -186,7 +187,7 @@ double restitutionDrivenFromOutside(bool at_step_end) {
   body.contact.rolling_friction = 0.0;
   const double impact_speed = 0.5; // m/s
   ExternalBodyState state;
-  state.position = soil + Vec3(0, 0, 2.0 * kRadius + 5e-6);
+  state.position = soil + Vec3(0, 0, 2.0 * kSoilRadius + 5e-6);
   state.velocity = Vec3(0, 0, -impact_speed);
   const ExternalBodyId id = bed.addExternalBody(body, state);
   const double dt = bed.timeStep();
@@ -240,7 +241,7 @@ TEST(SoilBedExternal, ActiveRegionIntegratesOnlyParticlesNearTheBody) {
   for (const ParticleState& particle : bed.particles()) {
     const ParticleState& start = before[particle.id];
     const double gap = (particle.position - state.position).norm() - 3e-3;
-    if (gap > 2e-3 + 2.0 * (2 * kRadius + bed.settings().verlet_skin)) {
+    if (gap > 2e-3 + 2.0 * (2 * kSoilRadius + bed.settings().verlet_skin)) {
       EXPECT_EQ(particle.position, start.position) << "particle " << particle.id;
       EXPECT_EQ(particle.velocity, Vec3::Zero()) << "a particle outside is held still";
     }
@@ -276,10 +277,10 @@ TEST(SoilBedExternal, IntegratedSpheresAreTheMovingOnesWithRigidBodyVelocities) 
     const ParticleState particle = bed.particle(sphere.particle_id);
     EXPECT_FALSE(particle.fixed);
     const Vec3 arm = sphere.position - particle.position;
-    EXPECT_LT(arm.norm(), kRadius) << "a member sphere lies within a radius of the centre";
+    EXPECT_LT(arm.norm(), kSoilRadius) << "a member sphere lies within a radius of the centre";
     EXPECT_NEAR((sphere.velocity - particle.velocity - particle.angular_velocity.cross(arm)).norm(),
                 0.0, 1e-12);
-    EXPECT_DOUBLE_EQ(sphere.radius, kRadius);
+    EXPECT_DOUBLE_EQ(sphere.radius, kSoilRadius);
     clump_spheres += sphere.particle_id == clump_id ? 1 : 0;
   }
   EXPECT_EQ(bodies.size(), bed.activeParticleCount());
@@ -295,7 +296,7 @@ TEST(SoilBedExternal, ClumpAtTheEdgeOfTheActiveRegionTouchesTheSoilBeyondIt) {
   SoilBedOptions options;
   options.record_contact_forces = true; // the test reads the pair's normal force
   SoilBed bed(SoilBedSettings{}, weightlessBox(), options);
-  const ClumpShape clump = makeThreeSphereClump(kRadius);
+  const ClumpShape clump = makeThreeSphereClump(kSoilRadius);
   // Identity orientation: the members lie in the x y plane; near = smallest x, far = largest.
   int near = 0;
   int far = 0;
@@ -313,7 +314,7 @@ TEST(SoilBedExternal, ClumpAtTheEdgeOfTheActiveRegionTouchesTheSoilBeyondIt) {
   const Vec3 far_centre = clump_centre + clump.member_offsets[far];
   const double approach_speed = 0.5;  // m/s, the clump along +x
   const double initial_gap = 0.05e-3; // < skin: listed at once when in play
-  const Vec3 soil_centre = far_centre + Vec3(2.0 * kRadius + initial_gap, 0, 0);
+  const Vec3 soil_centre = far_centre + Vec3(2.0 * kSoilRadius + initial_gap, 0, 0);
   const std::uint32_t clump_id =
       bed.addClump(clump_centre, Quaternion::Identity(), Vec3(approach_speed, 0, 0));
   const std::uint32_t soil_id = bed.addSphere(soil_centre);
@@ -324,9 +325,9 @@ TEST(SoilBedExternal, ClumpAtTheEdgeOfTheActiveRegionTouchesTheSoilBeyondIt) {
   // The soil sphere's centre is farther than one neighbour range (2 r + skin) from the near
   // sphere's gap to the seed plus the active distance: only the span brings it in play.
   const double soil_gap = (soil_centre - seed_centre).norm() - seed_radius;
-  ASSERT_GT(soil_gap, active_distance + 2.0 * kRadius + bed.settings().verlet_skin);
+  ASSERT_GT(soil_gap, active_distance + 2.0 * kSoilRadius + bed.settings().verlet_skin);
   const int step_count = 300;
-  const double limit = 2.0 * kRadius * (1.0 - bed.settings().max_overlap_fraction);
+  const double limit = 2.0 * kSoilRadius * (1.0 - bed.settings().max_overlap_fraction);
   // Every step at which the far sphere and the soil sphere overlap must have their contact.
   const std::uint32_t far_sphere_id = clump_id * 4u + static_cast<std::uint32_t>(far);
   const std::uint32_t soil_sphere_id = soil_id * 4u;
@@ -339,7 +340,7 @@ TEST(SoilBedExternal, ClumpAtTheEdgeOfTheActiveRegionTouchesTheSoilBeyondIt) {
     const Vec3 far_now = state.position + state.orientation * clump.member_offsets[far];
     const double distance = (far_now - bed.particle(soil_id).position).norm();
     closest = std::min(closest, distance);
-    if (distance >= 2.0 * kRadius) {
+    if (distance >= 2.0 * kSoilRadius) {
       continue;
     }
     ++touching_steps;
@@ -417,7 +418,7 @@ TEST(SoilBedExternal, ABodyMovingOverTheSoilTouchesExactlyTheParticlesItOverlaps
   const std::vector<ExternalSphere> members = {{Vec3(-2.5e-3, 0, -0.5e-3), 2e-3},
                                                {Vec3::Zero(), 2.5e-3},
                                                {Vec3(2.5e-3, 0.4e-3, -0.5e-3), 2e-3}};
-  const double soil_top = 1e-3 + kRadius;
+  const double soil_top = 1e-3 + kSoilRadius;
   const auto poseAt = [&](int step) {
     ExternalBodyState state;
     // Gliding 0.03 mm and turning 0.004 rad per step (a member moves up to 0.04 mm, so the
@@ -442,7 +443,7 @@ TEST(SoilBedExternal, ABodyMovingOverTheSoilTouchesExactlyTheParticlesItOverlaps
       bool touches = false;
       for (const ExternalSphere& member : members) {
         const Vec3 member_centre = state.position + state.orientation * member.centre;
-        touches = touches || (member_centre - centre).norm() < member.radius + kRadius;
+        touches = touches || (member_centre - centre).norm() < member.radius + kSoilRadius;
       }
       overlapped += touches ? 1 : 0;
     }

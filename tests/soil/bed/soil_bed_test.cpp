@@ -21,7 +21,7 @@
 namespace seedtwin::soil {
 namespace {
 
-constexpr double kRadius = 0.5e-3;
+constexpr double kParticleRadius = 0.5e-3;
 
 // The benchmark's non-cohesive material: E 5e6 Pa, nu 0.3, rho 2600 kg/m^3.
 SoilBedSettings hertzSettings() {
@@ -110,13 +110,13 @@ TEST(SoilBed, FreeFlightUnderGravityIsExact) {
 TEST(SoilBed, SphereRestsOnTheFloorAtTheHertzStaticOverlap) {
   const SoilBedSettings settings = hertzSettings();
   SoilBed bed(settings, closedBox(0.01, 0.01), hertzOptions(0.3, 0.5));
-  const std::uint32_t id = bed.addSphere(Vec3(0.005, 0.005, kRadius));
+  const std::uint32_t id = bed.addSphere(Vec3(0.005, 0.005, kParticleRadius));
   bed.steps(40000);
   const double weight = bed.particleMass(id) * 9.81;
   // m g = (4/3) E* sqrt(R) delta^(3/2), R* = R for a wall.
-  const double expected =
-      std::pow(weight / (4.0 / 3.0 * effectiveYoungs(settings) * std::sqrt(kRadius)), 2.0 / 3.0);
-  const double overlap = kRadius - bed.particle(id).position.z();
+  const double expected = std::pow(
+      weight / (4.0 / 3.0 * effectiveYoungs(settings) * std::sqrt(kParticleRadius)), 2.0 / 3.0);
+  const double overlap = kParticleRadius - bed.particle(id).position.z();
   EXPECT_NEAR(overlap, expected, 1e-3 * expected);
 }
 
@@ -126,8 +126,8 @@ SoilBed settledStack(bool record_contact_forces) {
   SoilBedOptions options = hertzOptions(0.3, 0.5);
   options.record_contact_forces = record_contact_forces;
   SoilBed bed(hertzSettings(), closedBox(0.01, 0.01), options);
-  bed.addSphere(Vec3(0.005, 0.005, kRadius));
-  bed.addSphere(Vec3(0.005, 0.005, 3.0 * kRadius));
+  bed.addSphere(Vec3(0.005, 0.005, kParticleRadius));
+  bed.addSphere(Vec3(0.005, 0.005, 3.0 * kParticleRadius));
   bed.steps(40000);
   return bed;
 }
@@ -149,7 +149,7 @@ TEST(SoilBed, RecordedPairForceCarriesTheWeightAboveAndChangesNoBit) {
   const BedContact pair = pairContact(recorded);
   EXPECT_NEAR(pair.normal_force, top_weight, 1e-3 * top_weight);
   // The force acts on sphere i: down if i is the lower sphere (sphere id = 4 x particle id).
-  const bool i_is_lower = recorded.particle(pair.sphere_i / 4).position.z() < 2.0 * kRadius;
+  const bool i_is_lower = recorded.particle(pair.sphere_i / 4).position.z() < 2.0 * kParticleRadius;
   EXPECT_NEAR(pair.force.z(), i_is_lower ? -top_weight : top_weight, 1e-3 * top_weight);
   EXPECT_TRUE(std::isnan(pairContact(unrecorded).normal_force)) << "not recorded: no force";
   EXPECT_EQ(pairContact(unrecorded).overlap, pair.overlap);
@@ -229,10 +229,10 @@ TEST(SoilBed, TypeARollingOnTheFloorDeceleratesAtFiveSeventhsMuRG) {
   settings.soil_soil.restitution = 0.3;
   settings.soil_soil.rolling_model = RollingResistanceModel::ConstantTorque;
   SoilBed bed(settings, closedBox(0.05, 0.01));
-  const std::uint32_t id = bed.addSphere(Vec3(0.005, 0.005, kRadius));
+  const std::uint32_t id = bed.addSphere(Vec3(0.005, 0.005, kParticleRadius));
   bed.steps(20000); // settle on the floor
   const double speed = 0.1;
-  bed.setParticleVelocity(id, Vec3(speed, 0, 0), Vec3(0, speed / kRadius, 0));
+  bed.setParticleVelocity(id, Vec3(speed, 0, 0), Vec3(0, speed / kParticleRadius, 0));
   const double t0 = bed.time();
   bed.steps(1000);
   const double t1 = bed.time();
@@ -267,7 +267,7 @@ Pocket makePocket(RollingResistanceModel model) {
   settings.soil_soil.rolling_damping_ratio =
       model == RollingResistanceModel::ElasticPlasticSpring ? 0.5 : 0.0;
   Pocket pocket{SoilBed(settings, closedBox(0.01, 0.01)), 0};
-  const double a = kRadius * std::sqrt(2.0);
+  const double a = kParticleRadius * std::sqrt(2.0);
   const Vec3 centre(0.005, 0.005, 0.002);
   for (const Vec3& offset : {Vec3(a, 0, 0), Vec3(-a, 0, 0), Vec3(0, a, 0), Vec3(0, -a, 0)}) {
     pocket.bed.addSphere(centre + offset, Vec3::Zero(), true);
@@ -281,9 +281,10 @@ TEST(SoilBed, TypeASpinInAPocketOfFixedParticlesDeceleratesAtTheAnalyticRate) {
   Pocket pocket = makePocket(RollingResistanceModel::ConstantTorque);
   SoilBed& bed = pocket.bed;
   const double mass = bed.particleMass(pocket.top);
-  const double inertia = 0.4 * mass * kRadius * kRadius;
+  const double inertia = 0.4 * mass * kParticleRadius * kParticleRadius;
   const double normal_force = mass * 9.81 / (4.0 * std::cos(std::numbers::pi / 4.0));
-  const double expected = (2.0 + std::sqrt(2.0)) * 0.3 * (0.5 * kRadius) * normal_force / inertia;
+  const double expected =
+      (2.0 + std::sqrt(2.0)) * 0.3 * (0.5 * kParticleRadius) * normal_force / inertia;
   bed.setParticleVelocity(pocket.top, Vec3::Zero(), Vec3(0, 200.0, 0));
   bed.steps(200);
   const double t1 = bed.time();
@@ -312,9 +313,9 @@ TEST(SoilBed, TypeCComesToRestWithoutJitterWhereTypeAJitters) {
     }
     // alpha = (2 + sqrt 2) mu_r R* F_n / I, as in the test above.
     const double mass = pocket.bed.particleMass(pocket.top);
-    const double alpha = (2.0 + std::sqrt(2.0)) * 0.3 * (0.5 * kRadius) *
+    const double alpha = (2.0 + std::sqrt(2.0)) * 0.3 * (0.5 * kParticleRadius) *
                          (mass * 9.81 / (4.0 * std::cos(std::numbers::pi / 4.0))) /
-                         (0.4 * mass * kRadius * kRadius);
+                         (0.4 * mass * kParticleRadius * kParticleRadius);
     return std::make_pair(largest, alpha * pocket.bed.timeStep());
   };
   const auto [type_c_spin, type_c_kick] =
@@ -344,7 +345,7 @@ double creepSpeedDownhill(RollingResistanceModel model, double rayleigh_fraction
   const double slope = std::atan(0.5 * settings.soil_soil.rolling_friction);
   domain.gravity = 9.81 * Vec3(std::sin(slope), 0.0, -std::cos(slope));
   SoilBed bed(settings, domain);
-  const std::uint32_t id = bed.addSphere(Vec3(0.025, 0.005, kRadius));
+  const std::uint32_t id = bed.addSphere(Vec3(0.025, 0.005, kParticleRadius));
   const auto stepFor = [&](double seconds) {
     bed.steps(static_cast<long long>(std::llround(seconds / bed.timeStep())));
   };

@@ -12,29 +12,22 @@
 
 #include "tests/twin/io/xml_reader.h"
 #include "tests/twin/run_command.h"
+#include "tests/twin/test_files.h"
 #include "twin/io/vtk_files.h"
 #include "twin/strip_experiment.h"
 #include "twin/strip_twin.h"
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <gtest/gtest.h>
 #include <map>
-#include <sstream>
 
 namespace seedtwin {
 namespace {
 
+using testing::readText;
 using testing::XmlElement;
 using testing::XmlReader;
-
-std::string readText(const std::filesystem::path& path) {
-  std::ifstream file(path);
-  std::stringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
 
 XmlElement readXml(const std::string& text) {
   return XmlReader(text).document();

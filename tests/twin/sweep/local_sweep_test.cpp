@@ -5,7 +5,7 @@
 // sweep.csv leaves out the wall time, which differs from machine to machine; the summary's
 // 95 % interval is t(0.975, n-1) SD / sqrt(n).
 
-#include "sweep_test_files.h"
+#include "tests/twin/test_files.h"
 #include "twin/sweep/local_sweep.h"
 
 #include <cmath>

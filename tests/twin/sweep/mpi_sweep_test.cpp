@@ -9,7 +9,7 @@
 //   the runs that finished keep their folders for a resume, and no sweep.csv is written.
 
 #include "../run_command.h"
-#include "sweep_test_files.h"
+#include "../test_files.h"
 
 #include <algorithm>
 #include <filesystem>

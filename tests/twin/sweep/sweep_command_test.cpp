@@ -8,7 +8,7 @@
 //   the file's line and column.
 
 #include "../run_command.h"
-#include "sweep_test_files.h"
+#include "tests/twin/test_files.h"
 
 #include <algorithm>
 #include <chrono>

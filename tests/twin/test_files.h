@@ -1,5 +1,5 @@
 #pragma once
-// Folders and files the sweep tests write and read back.
+// Folders and files the twin tests write and read back.
 
 #include <filesystem>
 #include <fstream>
