@@ -49,3 +49,7 @@ target_link_libraries(seedtwin_soil PRIVATE OpenMP::OpenMP_CXX)
 # neither allows reassociation, so results stay bit for bit equal across machines and
 # thread counts.
 target_compile_options(seedtwin_soil PRIVATE -fno-math-errno -fno-trapping-math)
+# One object per source even in a unity build (scripts/bootstrap): the force and integration
+# loops are compiled exactly as they were benchmarked (docs/soil.md), not inside a batch whose
+# other functions share the compiler's inlining budget.
+set_target_properties(seedtwin_soil PROPERTIES UNITY_BUILD OFF)
