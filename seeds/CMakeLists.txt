@@ -2,6 +2,7 @@
 # Free of Bullet and YAML.
 add_library(seedtwin_seeds STATIC
   ellipsoid.cpp
+  mean_model_cache.cpp
   mass_properties.cpp
   orientation.cpp
   random.cpp

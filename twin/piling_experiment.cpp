@@ -2,6 +2,7 @@
 
 #include "machines/gravity.h"
 #include "machines/rigid_world.h"
+#include "seeds/mean_model_cache.h"
 #include "seeds/orientation.h"
 #include "seeds/random.h"
 #include "seeds/seed_lot.h"
@@ -64,7 +65,7 @@ PileRecord runPile(const PilingInputs& inputs, std::uint64_t seed, int replicate
   std::mt19937_64 random(seed);
   machines::RigidWorld world(
       machines::RigidWorldSettings{.gravity = {0.0, 0.0, -machines::kStandardGravity}});
-  const seeds::SeedModel model = seeds::meanSeedModel(inputs.variety, inputs.shape);
+  const seeds::SeedModel model = seeds::cachedMeanSeedModel(inputs.variety, inputs.shape);
   const double mean_radius = equivalentRadius(model, 1.0);
   const machines::SurfacePairMapping soil =
       machines::mapSeedAndSurface(inputs.seed_seed, inputs.seed_soil, mean_radius);

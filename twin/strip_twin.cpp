@@ -9,6 +9,7 @@
 #include "machines/metering_wheel.h"
 #include "machines/rigid_world.h"
 #include "seeds/mass_properties.h"
+#include "seeds/mean_model_cache.h"
 #include "seeds/orientation.h"
 #include "seeds/seed_lot.h"
 #include "seeds/seed_models.h"
@@ -160,7 +161,7 @@ private:
   seeds::SeedShapeModel shapeModel() const { return seedShapeModel(layout_); }
 
   void trackSeeds(const std::vector<PlannedSeed>& plan) {
-    const seeds::SeedModel mean_model = seeds::meanSeedModel(species_.variety, shapeModel());
+    const seeds::SeedModel mean_model = seeds::cachedMeanSeedModel(species_.variety, shapeModel());
     for (size_t i = 0; i < plan.size(); ++i) {
       TrackedSeed seed;
       seed.release = plan[i].release;
@@ -743,7 +744,8 @@ std::vector<PlannedSeed> planStripSeeds(const Layout& layout, const SeedSpecies&
   const bool roll_off = wheel.mode == machines::WheelMode::Kinematic &&
                         wheel.kinematic_release == machines::KinematicRelease::GuardEdgeRoll;
   const seeds::SeedModel mean_model =
-      roll_off ? seeds::meanSeedModel(species.variety, seedShapeModel(layout)) : seeds::SeedModel{};
+      roll_off ? seeds::cachedMeanSeedModel(species.variety, seedShapeModel(layout))
+               : seeds::SeedModel{};
   std::vector<PlannedSeed> plan;
   for (size_t i = 0; i < kept.size(); ++i) {
     if (roll_off)

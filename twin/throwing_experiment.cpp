@@ -2,6 +2,7 @@
 
 #include "machines/soil_tray.h"
 #include "machines/throwing_rig.h"
+#include "seeds/mean_model_cache.h"
 #include "seeds/seed_lot.h"
 #include "seeds/seed_models.h"
 #include "seeds/sphere_body.h"
@@ -63,7 +64,8 @@ std::vector<PlannedSeed> planThrows(const Layout& layout, const SeedSpecies& spe
   // The nozzle's "up" is against gravity; in the inclined tray frame that is not z.
   const Eigen::Quaterniond world_to_tray =
       Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), -down);
-  const seeds::SeedModel model = seeds::meanSeedModel(species.variety, seedShapeModel(layout));
+  const seeds::SeedModel model =
+      seeds::cachedMeanSeedModel(species.variety, seedShapeModel(layout));
   const auto lot = seeds::sampleSeedLot(seeds::volumeDistribution(species.variety),
                                         layout.seeds.min_volume_fraction, rig.replicates, random);
   std::vector<PlannedSeed> plan;

@@ -2,6 +2,7 @@
 add_executable(seeds_tests
   ellipsoid_test.cpp
   mass_properties_test.cpp
+  mean_model_cache_test.cpp
   orientation_test.cpp
   random_test.cpp
   seed_lot_test.cpp
