@@ -73,7 +73,8 @@ if(SEEDTWIN_BUILD_SLOW_TESTS)
   add_executable(twin_diagnose_tests diagnose/strip_diagnosis_test.cpp)
   target_link_libraries(twin_diagnose_tests PRIVATE seedtwin::twin GTest::gtest_main seedtwin_warnings)
   gtest_discover_tests(twin_diagnose_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 900)
-  # A second hidden effect, kept out of CI's 20 minutes (label long).
+  # A second hidden effect and the control on baseline data, kept out of CI's 20 minutes
+  # (label long).
   add_executable(twin_diagnose_long_tests diagnose/strip_diagnosis_long_test.cpp)
   target_link_libraries(twin_diagnose_long_tests PRIVATE seedtwin::twin GTest::gtest_main
                                                          seedtwin_warnings)

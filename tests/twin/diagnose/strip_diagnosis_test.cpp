@@ -2,12 +2,13 @@
 // strip data made by the twin with one effect of the catalog switched on at a value drawn
 // (seeded) from its physical range, plus the camera's 0.5 mm position error, diagnosed
 // against the baseline model over the whole catalog: the hidden effect is named, its value
-// lies inside the reported 95 % interval, and the held-out error shrinks. Data from the
-// baseline itself names no effect. Screening fidelity (the rolling rigid soil of
-// configs/diagnosis_strip.yaml) and a reduced design (3 belt speeds x 3 replicates x 20
-// seeds) keep each diagnosis to a few minutes on 2 cores; the confusion study over all ten effects is bench/diagnose_confusion. The hidden
-// tray cross slope runs outside CI (strip_diagnosis_long_test.cpp, label long) to keep CI
-// under 20 minutes.
+// lies inside the reported 95 % interval, and the held-out error shrinks. Screening fidelity
+// (the rolling rigid soil of configs/diagnosis_strip.yaml) and a reduced design (3 belt
+// speeds x 3 replicates x 20 seeds) keep the diagnosis to a few minutes on 2 cores; the
+// confusion study over all ten effects is bench/diagnose_confusion. The hidden tray cross
+// slope and the control on baseline data run outside CI (strip_diagnosis_long_test.cpp,
+// label long) to keep CI under 20 minutes; in CI, Diagnose.BaselineDataNamesNoEffect
+// (diagnosis_test.cpp) checks on the closed-form bench that baseline data names nothing.
 
 #include "strip_diagnosis_fixture.h"
 
@@ -38,12 +39,6 @@ TEST(StripDiagnosis, FindsAHiddenLateralReleaseVelocity) {
   std::cout << "confirmation: lateral SD error " << confirmation.baseline_error[k] * 1e3
             << " mm (baseline), " << confirmation.extended_error[k] * 1e3 << " mm (extended)\n";
   EXPECT_LT(confirmation.extended_error[k], 0.5 * confirmation.baseline_error[k]);
-}
-
-TEST(StripDiagnosis, BaselineDataNamesNoEffect) {
-  const Trial trial = diagnoseHidden("", 13);
-  EXPECT_FALSE(trial.diagnosis.named.has_value()) << trial.diagnosis.verdict;
-  EXPECT_LT(trial.diagnosis.candidates.at(0).score, 10.0);
 }
 
 } // namespace
