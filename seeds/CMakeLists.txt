@@ -2,8 +2,8 @@
 # Free of Bullet and YAML.
 add_library(seedtwin_seeds STATIC
   ellipsoid.cpp
-  mean_model_cache.cpp
   mass_properties.cpp
+  mean_model_cache.cpp
   orientation.cpp
   random.cpp
   seed_lot.cpp
