@@ -7,7 +7,20 @@
 
 namespace seedtwin::io {
 
+// The folders from `folder` up to the first that exists, deepest first.
+static std::vector<std::filesystem::path> missingFolders(const std::filesystem::path& folder) {
+  std::vector<std::filesystem::path> missing;
+  for (std::filesystem::path path = folder; !path.empty() && !std::filesystem::exists(path);
+       path = path.parent_path()) {
+    missing.push_back(path);
+    if (path == path.parent_path())
+      break;
+  }
+  return missing;
+}
+
 OutputSet::OutputSet(std::filesystem::path folder) : folder_(std::move(folder)) {
+  created_output_folders_ = missingFolders(folder_);
   std::error_code error;
   std::filesystem::create_directories(folder_, error);
   if (error)
@@ -22,10 +35,13 @@ OutputSet::~OutputSet() {
     std::error_code ignored;
     std::filesystem::remove(file.temporary, ignored);
   }
-  // Deepest first; remove() leaves a folder that is not empty.
-  for (const std::filesystem::path& folder : created_folders_) {
-    std::error_code ignored;
-    std::filesystem::remove(folder, ignored);
+  // Deepest first, the output folder itself last (a run that stops before its result leaves
+  // no empty folder behind); remove() leaves a folder that is not empty.
+  for (const auto* folders : {&created_folders_, &created_output_folders_}) {
+    for (const std::filesystem::path& folder : *folders) {
+      std::error_code ignored;
+      std::filesystem::remove(folder, ignored);
+    }
   }
 }
 
@@ -35,9 +51,8 @@ std::filesystem::path OutputSet::stagePath(const std::string& name) {
   // stays within one folder; subfolders this set creates go again when nothing is committed.
   const std::filesystem::path parent = final.parent_path();
   if (!std::filesystem::exists(parent)) {
-    for (std::filesystem::path missing = parent; !std::filesystem::exists(missing);
-         missing = missing.parent_path())
-      created_folders_.push_back(missing);
+    const std::vector<std::filesystem::path> missing = missingFolders(parent);
+    created_folders_.insert(created_folders_.begin(), missing.begin(), missing.end());
     std::filesystem::create_directories(parent);
   }
   // Built by appending: GCC 12 warns falsely (-Wrestrict) on "." + std::string&&.

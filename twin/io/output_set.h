@@ -2,7 +2,8 @@
 // All-or-nothing output: files of one result are staged under temporary names in the output
 // folder and renamed into place only by commit(). A crash, an exception or Ctrl-C before
 // commit() leaves no file of the result under its real name (rename is atomic on POSIX
-// within one file system), and the destructor removes what was staged.
+// within one file system), and the destructor removes what was staged and the folders the
+// set created (the output folder too, if it did not exist and nothing else was put there).
 
 #include <filesystem>
 #include <string>
@@ -34,7 +35,8 @@ private:
   };
   std::filesystem::path folder_;
   std::vector<Staged> staged_;
-  std::vector<std::filesystem::path> created_folders_; // deepest first
+  std::vector<std::filesystem::path> created_folders_;        // subfolders, deepest first
+  std::vector<std::filesystem::path> created_output_folders_; // folder_ and its new parents
   bool committed_ = false;
 };
 

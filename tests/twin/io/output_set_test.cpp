@@ -1,5 +1,6 @@
 // Claims: nothing of a result appears under its real name before commit(); an abandoned
-// result (exception before commit) leaves no file at all; commit replaces old results whole.
+// result (exception before commit) leaves no file and no folder the set created, and keeps
+// what was there before; commit replaces old results whole.
 
 #include "twin/io/output_set.h"
 
@@ -43,8 +44,32 @@ TEST(OutputSet, AbandonedResultLeavesNothing) {
     throw std::runtime_error("simulated crash in the run");
   } catch (const std::runtime_error&) {
   }
-  EXPECT_TRUE(std::filesystem::exists(folder));
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder), {}), 0);
+  // The set created the folder, so it takes it away again: no empty result folder.
+  EXPECT_FALSE(std::filesystem::exists(folder));
+}
+
+TEST(OutputSet, AbandonedResultKeepsAFolderThatWasThereAndItsFiles) {
+  const auto folder = freshFolder("abandon-existing");
+  std::filesystem::create_directories(folder);
+  std::ofstream(folder / "notes.txt") << "mine\n";
+  {
+    OutputSet output(folder);
+    output.stageText("vtk/seeds.pvd", "<partial/>\n");
+  }
+  EXPECT_EQ(readAll(folder / "notes.txt"), "mine\n");
+  EXPECT_FALSE(std::filesystem::exists(folder / "vtk"));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder), {}), 1);
+}
+
+TEST(OutputSet, AbandonedResultInANewNestedFolderRemovesEveryFolderItMade) {
+  const auto root = freshFolder("abandon-nested");
+  std::filesystem::create_directories(root);
+  {
+    OutputSet output(root / "sweep" / "run-3");
+    output.stageText("summary.json", "{}\n");
+  }
+  EXPECT_TRUE(std::filesystem::exists(root));
+  EXPECT_FALSE(std::filesystem::exists(root / "sweep"));
 }
 
 TEST(OutputSet, CommitReplacesAnOldResult) {
