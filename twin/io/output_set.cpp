@@ -19,13 +19,29 @@ static std::vector<std::filesystem::path> missingFolders(const std::filesystem::
   return missing;
 }
 
+// The folder is made when the first file is staged, at the end of a run, so a run that is
+// killed (SIGKILL, Ctrl-C) leaves no empty folder; whether it can be made is checked here, so
+// a long run does not fail only at its end.
 OutputSet::OutputSet(std::filesystem::path folder) : folder_(std::move(folder)) {
+  const std::vector<std::filesystem::path> missing = missingFolders(folder_);
+  const std::filesystem::path existing = missing.empty() ? folder_ : missing.back().parent_path();
+  const std::filesystem::path shown = existing.empty() ? std::filesystem::path(".") : existing;
+  if (!std::filesystem::is_directory(shown) || ::access(shown.c_str(), W_OK | X_OK) != 0)
+    throw std::runtime_error("cannot create output folder '" + folder_.string() + "': '" +
+                             shown.string() +
+                             "' is not a folder this user can write to (choose another --out)");
+}
+
+void OutputSet::makeFolder() {
+  if (folder_made_)
+    return;
   created_output_folders_ = missingFolders(folder_);
   std::error_code error;
   std::filesystem::create_directories(folder_, error);
   if (error)
     throw std::runtime_error("cannot create output folder '" + folder_.string() +
                              "': " + error.message());
+  folder_made_ = true;
 }
 
 OutputSet::~OutputSet() {
@@ -46,6 +62,7 @@ OutputSet::~OutputSet() {
 }
 
 std::filesystem::path OutputSet::stagePath(const std::string& name) {
+  makeFolder();
   const std::filesystem::path final = folder_ / name;
   // A name in a subfolder (vtk/seeds.pvd) is staged beside its final place, so the rename
   // stays within one folder; subfolders this set creates go again when nothing is committed.

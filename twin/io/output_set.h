@@ -4,6 +4,8 @@
 // commit() leaves no file of the result under its real name (rename is atomic on POSIX
 // within one file system), and the destructor removes what was staged and the folders the
 // set created (the output folder too, if it did not exist and nothing else was put there).
+// The output folder is made only when the first file is staged, so a run killed before its
+// result (SIGKILL) leaves no empty folder either.
 
 #include <filesystem>
 #include <string>
@@ -34,7 +36,10 @@ private:
     std::filesystem::path final;
   };
   std::filesystem::path folder_;
+  void makeFolder();
+
   std::vector<Staged> staged_;
+  bool folder_made_ = false;
   std::vector<std::filesystem::path> created_folders_;        // subfolders, deepest first
   std::vector<std::filesystem::path> created_output_folders_; // folder_ and its new parents
   bool committed_ = false;

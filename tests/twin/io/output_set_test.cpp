@@ -72,6 +72,30 @@ TEST(OutputSet, AbandonedResultInANewNestedFolderRemovesEveryFolderItMade) {
   EXPECT_FALSE(std::filesystem::exists(root / "sweep"));
 }
 
+TEST(OutputSet, TheFolderIsMadeOnlyWhenTheFirstFileIsStaged) {
+  const auto folder = freshFolder("lazy");
+  OutputSet output(folder); // a run that is killed now leaves nothing
+  EXPECT_FALSE(std::filesystem::exists(folder));
+  output.stageText("summary.json", "{}\n");
+  EXPECT_TRUE(std::filesystem::is_directory(folder));
+  output.commit();
+  EXPECT_EQ(readAll(folder / "summary.json"), "{}\n");
+}
+
+TEST(OutputSet, AFolderThatCannotBeMadeIsReportedAtOnce) {
+  const auto root = freshFolder("not-a-folder");
+  std::filesystem::create_directories(root);
+  std::ofstream(root / "plain.txt") << "a file, not a folder\n";
+  try {
+    OutputSet output(root / "plain.txt" / "out");
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("plain.txt' is not a folder"), std::string::npos)
+        << error.what();
+  }
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(root), {}), 1);
+}
+
 TEST(OutputSet, CommitReplacesAnOldResult) {
   const auto folder = freshFolder("replace");
   {
