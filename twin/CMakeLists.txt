@@ -117,6 +117,7 @@ add_executable(seedtwin
   cli/calibrate_command.cpp
   cli/diagnose_command.cpp
   cli/doe_command.cpp
+  cli/interrupt.cpp
   cli/layout_commands.cpp
   cli/main.cpp
   cli/run_command.cpp

@@ -110,6 +110,14 @@ if(SEEDTWIN_BUILD_SLOW_TESTS)
     PROPERTIES LABELS slow TIMEOUT 900 FIXTURES_REQUIRED twin_soil_patch)
   gtest_discover_tests(twin_physics_long_tests DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS long TIMEOUT 21600 FIXTURES_REQUIRED twin_soil_patch)
+  # Ctrl-C and SIGTERM during a DEM strip run (each about 10 s on the shared soil patch).
+  add_executable(twin_interrupt_tests interrupt_test.cpp)
+  target_link_libraries(twin_interrupt_tests PRIVATE GTest::gmock GTest::gtest_main seedtwin_warnings)
+  target_compile_definitions(twin_interrupt_tests PRIVATE
+    SEEDTWIN_EXECUTABLE="$<TARGET_FILE:seedtwin>" SEEDTWIN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_dependencies(twin_interrupt_tests seedtwin)
+  gtest_discover_tests(twin_interrupt_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS slow TIMEOUT 900 FIXTURES_REQUIRED twin_soil_patch)
   add_test(NAME twin_soil_patch_setup
     COMMAND seedtwin -q run --set seeds.max_count=1 --set seeds.variety=SN42 --set run.time_limit_s=0.01
             --cache ${PROJECT_BINARY_DIR}/test-soil-cache --out ${PROJECT_BINARY_DIR}/test-soil-patch-out)

@@ -12,6 +12,7 @@ namespace seedtwin::cli {
 inline constexpr int kExitSuccess = 0;
 inline constexpr int kExitInternalError = 1;
 inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitInterrupted = 130; // 128 + SIGINT, as a shell reports Ctrl-C
 
 struct CommandContext {
   std::shared_ptr<spdlog::logger> logger;

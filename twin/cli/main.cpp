@@ -2,6 +2,7 @@
 
 #include "soil/bed/soil_bed.h"
 #include "twin/cli/commands.h"
+#include "twin/cli/interrupt.h"
 #include "twin/config/config_error.h"
 #include "twin/diagnose/measured_data.h"
 #include "twin/version.h"
@@ -24,7 +25,7 @@ int main(int argc, char** argv) {
   using namespace seedtwin::cli;
   CLI::App app{"seedtwin: a digital twin of a precision-seeding test bench.\n"
                "Exit codes: 0 success, 2 bad input (configuration, arguments, data files), "
-               "1 internal error."};
+               "1 internal error, 130 a run stopped by Ctrl-C or SIGTERM (nothing written)."};
   app.require_subcommand(1);
   app.set_version_flag("--version", versionText());
 
@@ -82,6 +83,9 @@ int main(int argc, char** argv) {
     // Settings the physics refuses (an unstable time step, an unsupported option).
     std::cerr << "error: " << error.what() << "\n";
     return kExitBadInput;
+  } catch (const RunInterrupted& error) {
+    std::cerr << "interrupted by " << error.what() << ": the run stopped; nothing was written\n";
+    return kExitInterrupted;
   } catch (const std::exception& error) {
     std::cerr << "internal error: " << error.what() << "\n";
     return kExitInternalError;

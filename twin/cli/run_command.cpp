@@ -3,6 +3,7 @@
 // throwing test is in run_throwing.cpp.
 
 #include "twin/cli/commands.h"
+#include "twin/cli/interrupt.h"
 #include "twin/cli/layout_options.h"
 #include "twin/cli/run_support.h"
 #include "twin/io/output_set.h"
@@ -58,6 +59,7 @@ std::vector<std::string> stripOverrides(const RunOptions& options) {
 } // namespace
 
 int runStrip(const RunOptions& options, CommandContext& context) {
+  const InterruptScope interrupt_scope; // Ctrl-C stops the run cleanly (twin/cli/interrupt.h)
   const StripExperiment experiment =
       loadStripExperiment(options.layout.config, stripOverrides(options));
   const Layout& layout = experiment.layout.bound.settings;

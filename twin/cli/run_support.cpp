@@ -1,5 +1,6 @@
 #include "twin/cli/run_support.h"
 
+#include "twin/cli/interrupt.h"
 #include "twin/soil_patch_cache.h"
 
 #include <iostream>
@@ -18,16 +19,19 @@ TwinProgress twinProgress(const CommandContext& context, std::uint64_t seed) {
   progress.options.threads = context.threads;
   progress.options.seed = seed;
   progress.reporter = std::make_shared<std::optional<ProgressReporter>>();
-  if (!context.quiet)
-    progress.options.progress = [reporter = progress.reporter](
-                                    double time, double end, long long steps, std::size_t active) {
-      if (!*reporter)
-        reporter->emplace(std::cerr, isatty(STDERR_FILENO) != 0, steadySeconds);
-      (*reporter)->update({.simulated_time = time,
-                           .end_time = end,
-                           .steps = steps,
-                           .active_particles = static_cast<std::int64_t>(active)});
-    };
+  // Called with -q too: a report is where an interrupted run stops (twin/cli/interrupt.h).
+  progress.options.progress = [reporter = progress.reporter, quiet = context.quiet](
+                                  double time, double end, long long steps, std::size_t active) {
+    throwIfInterrupted();
+    if (quiet)
+      return;
+    if (!*reporter)
+      reporter->emplace(std::cerr, isatty(STDERR_FILENO) != 0, steadySeconds);
+    (*reporter)->update({.simulated_time = time,
+                         .end_time = end,
+                         .steps = steps,
+                         .active_particles = static_cast<std::int64_t>(active)});
+  };
   return progress;
 }
 

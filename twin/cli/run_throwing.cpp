@@ -2,6 +2,7 @@
 // test (section 4.1). Each grid point is one run of the rig (its replicates dropped side by
 // side); every row goes to throws.csv, written all-or-nothing once every point has run.
 
+#include "twin/cli/interrupt.h"
 #include "twin/cli/run_support.h"
 #include "twin/io/output_set.h"
 #include "twin/strip_experiment.h"
@@ -68,6 +69,7 @@ std::vector<std::string> pointValues(const sweep::SweepRun& run,
 } // namespace
 
 int runThrowing(const RunOptions& options, CommandContext& context) {
+  const InterruptScope interrupt_scope; // Ctrl-C stops the drops cleanly (twin/cli/interrupt.h)
   const sweep::Grid grid = throwingGrid(options);
   const std::vector<sweep::SweepRun> runs = sweep::expandGrid(grid, 1, context.seed);
   // Every point's configuration is checked before the first drop, so a bad grid value stops
