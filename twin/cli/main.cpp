@@ -80,7 +80,8 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << error.what() << "\n";
     return kExitBadInput;
   } catch (const std::invalid_argument& error) {
-    // Settings the physics refuses (an unstable time step, an unsupported option).
+    // Settings the physics refuses (an unstable time step, an unsupported option), or an
+    // --out that cannot be a folder.
     std::cerr << "error: " << error.what() << "\n";
     return kExitBadInput;
   } catch (const RunInterrupted& error) {

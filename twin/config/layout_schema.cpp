@@ -107,8 +107,10 @@ void describeMachineKeys(SectionBuilder<Layout, Layout>& root) {
       .number("seed_rolling_friction", &machines::GeometricWheelSettings::seed_rolling_friction,
               units::none, atLeast(0), "Seed-wheel and seed-guard rolling friction coefficient.");
   root.section("belt", &Layout::belt, "The seedbed belt (paper section 5.4).")
-      .number("speed_mps", &SeedbedBeltSettings::speed, units::metre_per_second, atLeast(0),
-              "Belt surface speed; the paper's relative throwing speed is this + 0.07 m/s.")
+      .number("speed_mps", &SeedbedBeltSettings::speed, units::metre_per_second, closed(0, 10),
+              "Belt surface speed; the paper's relative throwing speed is this + 0.07 m/s. The "
+              "paper's bench runs 0.5-1.5 m/s; up to 10 m/s is accepted (a planter's travel speed "
+              "stays below 4 m/s).")
       .choice("surface", &SeedbedBeltSettings::surface,
               {{"tray_on_belt", BeltSurface::TrayOnBelt}, {"bare_belt", BeltSurface::BareBelt}},
               "What the seeds land on.")

@@ -27,9 +27,9 @@ OutputSet::OutputSet(std::filesystem::path folder) : folder_(std::move(folder)) 
   const std::filesystem::path existing = missing.empty() ? folder_ : missing.back().parent_path();
   const std::filesystem::path shown = existing.empty() ? std::filesystem::path(".") : existing;
   if (!std::filesystem::is_directory(shown) || ::access(shown.c_str(), W_OK | X_OK) != 0)
-    throw std::runtime_error("cannot create output folder '" + folder_.string() + "': '" +
-                             shown.string() +
-                             "' is not a folder this user can write to (choose another --out)");
+    throw std::invalid_argument("cannot create output folder '" + folder_.string() + "': '" +
+                                shown.string() +
+                                "' is not a folder this user can write to (choose another --out)");
 }
 
 void OutputSet::makeFolder() {

@@ -15,6 +15,7 @@ namespace seedtwin::io {
 
 class OutputSet {
 public:
+  // Throws std::invalid_argument (bad input: exit code 2) when `folder` cannot be made.
   explicit OutputSet(std::filesystem::path folder);
   ~OutputSet();
   OutputSet(const OutputSet&) = delete;

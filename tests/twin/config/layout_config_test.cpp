@@ -166,7 +166,10 @@ TEST(LayoutConfig, OverrideErrorsNameTheCommandLine) {
   testing::ConfigFiles files;
   const std::string path = files.write("x.yaml", layoutWith("speed_mps: 1"));
   EXPECT_EQ(errorOf(path, {"belt.speed_mps=-1"}),
-            "--set belt.speed_mps=-1: 'belt.speed_mps' is -1 but must be >= 0");
+            "--set belt.speed_mps=-1: 'belt.speed_mps' is -1 but must be [0, 10]");
+  // A belt so fast that the tray would pass under the wheel before any cell releases a seed.
+  EXPECT_EQ(errorOf(path, {"belt.speed_mps=1e9"}),
+            "--set belt.speed_mps=1e9: 'belt.speed_mps' is 1e9 but must be [0, 10]");
   EXPECT_EQ(errorOf(path, {"belt.sped_mps=1"}),
             "--set belt.sped_mps=1: unknown key 'sped_mps' in 'belt' (did you mean 'speed_mps'?)");
 }

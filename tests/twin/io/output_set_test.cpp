@@ -89,7 +89,7 @@ TEST(OutputSet, AFolderThatCannotBeMadeIsReportedAtOnce) {
   try {
     OutputSet output(root / "plain.txt" / "out");
     FAIL() << "expected an error";
-  } catch (const std::runtime_error& error) {
+  } catch (const std::invalid_argument& error) { // bad input: exit code 2
     EXPECT_NE(std::string(error.what()).find("plain.txt' is not a folder"), std::string::npos)
         << error.what();
   }
