@@ -131,6 +131,30 @@ TEST(Cli, ThrowingTestNamesTheDropsThatDidNotComeToRest) {
   std::filesystem::remove_all(out);
 }
 
+TEST(Cli, ThrowingGridValueOutOfRangeIsNamedAsWrittenAndNothingRuns) {
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / "seedtwin-cli-throw-bad-grid";
+  std::filesystem::remove_all(out);
+  const auto result = runCommand(seedtwinCommand(
+      "run configs/throwing_test.yaml --grid throwing.height_mm=100,-5 --out " + out.string()));
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_THAT(result.err, HasSubstr("--grid throwing.height_mm=100,-5: 'throwing.height_mm' is -5 "
+                                    "but must be [1, 2000]"));
+  EXPECT_THAT(result.err, Not(HasSubstr("--set throwing.height_mm")));
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(Cli, StripRunWithoutAnySeedOnTheTraySaysWhy) {
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "seedtwin-cli-no-seed";
+  std::filesystem::remove_all(out);
+  const auto result = runCommand(seedtwinCommand(
+      "-q run --set tray.soil_model=rigid --set run.time_limit_s=0.01 --out " + out.string()));
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_THAT(result.err, HasSubstr("no seed was released onto the tray"));
+  EXPECT_THAT(result.err, HasSubstr("run.time_limit_s = 0.01 s"));
+  std::filesystem::remove_all(out);
+}
+
 TEST(Cli, StripRunRejectsAGridAndPointsToSweep) {
   const auto result = runCommand(seedtwinCommand("-q run --grid belt.speed_mps=0.5,1"));
   EXPECT_EQ(result.exit_code, 2);

@@ -79,7 +79,11 @@ int runThrowing(const RunOptions& options, CommandContext& context) {
     std::vector<std::string> overrides = options.layout.overrides;
     for (const std::string& assignment : run.overrides())
       overrides.push_back(assignment);
-    experiments.push_back(loadStripExperiment(options.layout.config, overrides));
+    try {
+      experiments.push_back(loadStripExperiment(options.layout.config, overrides));
+    } catch (const config::ConfigError& error) {
+      throw sweep::pointingIntoTheGrid(error, run);
+    }
   }
   const PatchProvider patches = cachedPatches(options, context);
   const std::vector<std::string> point_keys = throwsCsvPointKeys(grid.keys());

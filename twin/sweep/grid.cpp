@@ -192,4 +192,13 @@ std::vector<SweepRun> expandGrid(const Grid& grid, int replicates, std::uint64_t
   return runs;
 }
 
+config::ConfigError pointingIntoTheGrid(const config::ConfigError& error, const SweepRun& run) {
+  std::vector<config::ConfigIssue> issues = error.issues();
+  for (config::ConfigIssue& issue : issues)
+    for (size_t k = 0; k < run.point.size() && k < run.point_written_at.size(); ++k)
+      if (issue.where.file == "--set " + run.point[k].first + "=" + run.point[k].second)
+        issue.where = run.point_written_at[k];
+  return config::ConfigError(std::move(issues));
+}
+
 } // namespace seedtwin::sweep

@@ -7,6 +7,7 @@
 // never from the order or the process that runs it, so results do not depend on how the
 // sweep is distributed.
 
+#include "twin/config/config_error.h"
 #include "twin/config/source_location.h"
 
 #include <cstdint>
@@ -61,6 +62,11 @@ struct SweepRun {
 
 // Throws config::ConfigError when two dimensions set the same key.
 std::vector<SweepRun> expandGrid(const Grid& grid, int replicates, std::uint64_t sweep_seed);
+
+// `error` (from loading a run's layout) with each issue about a grid value placed where that
+// value was written (the `--grid` argument, a grid file's line), not at the `--set` the run
+// turned it into.
+config::ConfigError pointingIntoTheGrid(const config::ConfigError& error, const SweepRun& run);
 
 // FNV-1a (64 bit) of the text's bytes (the soil bed's hash, soil/bed/fnv_hash.h).
 std::uint64_t textHash(const std::string& text);

@@ -51,17 +51,6 @@ std::string manifestText(const SweepRun& run, std::uint64_t configuration_hash,
                      textHash(row_csv));
 }
 
-// A bad value from the grid is reported where it was written (the grid file's line), not as
-// the `--set` the sweep turned it into.
-config::ConfigError pointingIntoTheGrid(const config::ConfigError& error, const SweepRun& run) {
-  std::vector<config::ConfigIssue> issues = error.issues();
-  for (config::ConfigIssue& issue : issues)
-    for (size_t k = 0; k < run.point.size() && k < run.point_written_at.size(); ++k)
-      if (issue.where.file == "--set " + run.point[k].first + "=" + run.point[k].second)
-        issue.where = run.point_written_at[k];
-  return config::ConfigError(std::move(issues));
-}
-
 // Files a killed attempt left staged (io::OutputSet names them ".<name>.partial-<pid>").
 void removeStagedLeftovers(const std::filesystem::path& folder) {
   std::error_code error;
