@@ -36,9 +36,9 @@ private:
     std::filesystem::path temporary;
     std::filesystem::path final;
   };
-  std::filesystem::path folder_;
-  void makeFolder();
+  void makeFolder(); // on the first file staged
 
+  std::filesystem::path folder_;
   std::vector<Staged> staged_;
   bool folder_made_ = false;
   std::vector<std::filesystem::path> created_folders_;        // subfolders, deepest first

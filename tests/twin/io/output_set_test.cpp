@@ -55,6 +55,7 @@ TEST(OutputSet, AbandonedResultKeepsAFolderThatWasThereAndItsFiles) {
   {
     OutputSet output(folder);
     output.stageText("vtk/seeds.pvd", "<partial/>\n");
+    output.stageText("vtk/soil/soil_000000.vtp", "<partial/>\n"); // a deeper folder later
   }
   EXPECT_EQ(readAll(folder / "notes.txt"), "mine\n");
   EXPECT_FALSE(std::filesystem::exists(folder / "vtk"));
