@@ -109,8 +109,8 @@ void describeMachineKeys(SectionBuilder<Layout, Layout>& root) {
   root.section("belt", &Layout::belt, "The seedbed belt (paper section 5.4).")
       .number("speed_mps", &SeedbedBeltSettings::speed, units::metre_per_second, closed(0, 10),
               "Belt surface speed; the paper's relative throwing speed is this + 0.07 m/s. The "
-              "paper's bench runs 0.5-1.5 m/s; up to 10 m/s is accepted (a planter's travel speed "
-              "stays below 4 m/s).")
+              "paper's bench runs 0.5-1.5 m/s; a value above 10 m/s is refused as a typing "
+              "error.")
       .choice("surface", &SeedbedBeltSettings::surface,
               {{"tray_on_belt", BeltSurface::TrayOnBelt}, {"bare_belt", BeltSurface::BareBelt}},
               "What the seeds land on.")
