@@ -19,7 +19,8 @@ struct StoppedRun {
 };
 
 // One SN42 seed on the DEM tray with ParaView snapshots every 1 ms (so files are staged while
-// it runs), sent `signal` once its progress line reports the soil.
+// it runs), sent `signal` once its first progress line appears (step 2000, t = 0.2 s: some
+// 200 snapshots are staged by then).
 StoppedRun runAndStop(const std::string& signal, const std::filesystem::path& out) {
   const std::filesystem::path err =
       std::filesystem::temp_directory_path() / ("seedtwin-interrupt-" + signal + ".err");
