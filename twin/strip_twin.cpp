@@ -711,6 +711,11 @@ seeds::SeedShapeModel seedShapeModel(const Layout& layout) {
                                                             : seeds::SeedShapeModel::Clump13;
 }
 
+double trayPassEnd(const Layout& layout) {
+  return layout.belt.tray_entry_time +
+         (layout.tray.length + layout.wheel.centre_height) / std::max(layout.belt.speed, 1e-3);
+}
+
 std::vector<PlannedSeed> planStripSeeds(const Layout& layout, const SeedSpecies& species,
                                         std::mt19937_64& random) {
   const machines::MeteringWheelSettings& wheel = layout.wheel;
@@ -718,10 +723,9 @@ std::vector<PlannedSeed> planStripSeeds(const Layout& layout, const SeedSpecies&
       machines::BeltMotion::from(layout.belt.speed, layout.effects.belt_speed_ripple);
   const machines::WheelTrack track{belt, layout.belt.tray_entry_time};
   const double tray_length = layout.tray.length;
-  const double pass_end = layout.belt.tray_entry_time +
-                          (tray_length + wheel.centre_height) / std::max(layout.belt.speed, 1e-3);
-  const auto releases = machines::planReleases(wheel, track, layout.effects, 0.0,
-                                               std::min(pass_end, layout.run.time_limit), random);
+  const auto releases =
+      machines::planReleases(wheel, track, layout.effects, 0.0,
+                             std::min(trayPassEnd(layout), layout.run.time_limit), random);
   // Keep seeds that land on the tray with room for their soil window around them.
   const bool on_soil = layout.belt.surface == machines::BeltSurface::TrayOnBelt;
   const double margin = 0.5 * layout.tray.window_tiles * layout.tray.patch_size;

@@ -126,6 +126,11 @@ struct PlannedSeed {
 // The seed model the twin builds: seeds.shape, unless the seed_shape effect overrides it.
 seeds::SeedShapeModel seedShapeModel(const Layout& layout);
 
+// When the tray has passed under the wheel (s from the run's start): its entry time plus its
+// length and the wheel's centre height at the belt speed (at least 1 mm/s). The wheels
+// release seeds until then, or until run.time_limit_s if that comes first.
+double trayPassEnd(const Layout& layout);
+
 // The seeds of the strip experiment: the wheels' release plan over one pass of the tray,
 // keeping seeds that land on it (with room for a soil window), sizes sampled from the
 // variety's volume distribution and orientations uniform on SO(3).

@@ -82,12 +82,11 @@ int runStrip(const RunOptions& options, CommandContext& context) {
   progress.finish(result.statistics);
   if (result.seeds.empty())
     context.logger->warn(
-        "no seed was released onto the tray (the figures below are empty): the tray passes "
-        "under the wheel in {:.3g} s at belt.speed_mps = {:g}, and the run stops at "
+        "no seed was released onto the tray (the figures below are empty): the tray has passed "
+        "under the wheel at {:.3g} s at belt.speed_mps = {:g}, and the run stops at "
         "run.time_limit_s = {:g} s; lower the belt speed, raise the time limit or lengthen the "
         "tray (tray.length_mm)",
-        (layout.tray.length + layout.wheel.centre_height) / std::max(layout.belt.speed, 1e-3),
-        layout.belt.speed, layout.run.time_limit);
+        trayPassEnd(layout), layout.belt.speed, layout.run.time_limit);
   if (layout.output.vtk_interval > 0.0) {
     seed_snapshots.finish();
     soil_snapshots.finish();
