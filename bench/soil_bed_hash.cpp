@@ -3,6 +3,9 @@
 // rebuilds and contacts that open and close are exercised), at 1 and 2 threads. A change to
 // the force loop or the integrator that claims "the same bits" must print the same lines
 // before and after; the 1- and 2-thread hashes of a row must agree (determinism).
+//   soil_bed_hash           the three workloads on 2 x 1 tiles (about 20 000 spheres)
+//   soil_bed_hash --large   and the sphere workload on 5 x 4 tiles (201 280 spheres), where
+//                           the pair loop's prefetches are on (above 100 000 spheres)
 
 #include "soil_bed_workloads.h"
 
@@ -10,6 +13,8 @@
 
 #include <cstdio>
 #include <random>
+#include <string>
+#include <vector>
 
 namespace seedtwin::soil {
 namespace {
@@ -43,14 +48,31 @@ void shake(SoilBed& bed, double speed) {
 } // namespace
 } // namespace seedtwin::soil
 
-int main() {
+int main(int argc, char** argv) {
   using namespace seedtwin::soil;
-  for (const std::string model : {"eepa", "hertz_mindlin", "hertz_mindlin_spheres"}) {
+  const bool large = argc == 2 && std::string(argv[1]) == "--large";
+  if (argc > 2 || (argc == 2 && !large)) {
+    std::fprintf(stderr, "usage: soil_bed_hash [--large]\n");
+    return 2;
+  }
+  struct Row {
+    std::string model;
+    int copies_x = 2;
+    int copies_y = 1;
+  };
+  std::vector<Row> rows = {{"eepa"}, {"hertz_mindlin"}, {"hertz_mindlin_spheres"}};
+  if (large) {
+    rows.push_back({"hertz_mindlin_spheres", 5, 4});
+  }
+  for (const Row& row : rows) {
+    const std::string& model = row.model;
     const SoilBed tile = settledTile(model);
     for (const bool shaken : {false, true}) {
       std::uint64_t hashes[2] = {0, 0};
+      std::size_t spheres = 0;
       for (int threads : {1, 2}) {
-        SoilBed bed = tileBed(tile, 2, 1);
+        SoilBed bed = tileBed(tile, row.copies_x, row.copies_y);
+        spheres = bed.sphereCount();
         bed.setThreads(threads);
         if (shaken) {
           shake(bed, 0.05);
@@ -58,7 +80,9 @@ int main() {
         bed.steps(300);
         hashes[threads - 1] = bed.stateHash();
       }
-      std::printf("%-22s %-8s 1 thread %016llx  2 threads %016llx%s\n", model.c_str(),
+      const std::string name =
+          row.copies_x * row.copies_y > 2 ? model + "/" + std::to_string(spheres) : model;
+      std::printf("%-22s %-8s 1 thread %016llx  2 threads %016llx%s\n", name.c_str(),
                   shaken ? "shaken" : "settled", static_cast<unsigned long long>(hashes[0]),
                   static_cast<unsigned long long>(hashes[1]),
                   hashes[0] == hashes[1] ? "" : "  THREAD COUNTS DIFFER");
