@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <gmock/gmock.h>
+#include <sstream>
+#include <string>
 
 namespace seedtwin {
 namespace {

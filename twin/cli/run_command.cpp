@@ -85,7 +85,8 @@ int runStrip(const RunOptions& options, CommandContext& context) {
         "no seed was released onto the tray (the figures below are empty): the tray has passed "
         "under the wheel at {:.3g} s at belt.speed_mps = {:g}, and the run stops at "
         "run.time_limit_s = {:g} s; lower the belt speed, raise the time limit or lengthen the "
-        "tray (tray.length_mm)",
+        "tray (tray.length_mm), and check that the row lines (wheel.rows_y_mm) lie over the "
+        "tray (tray.width_mm) with room for a seed's soil window",
         trayPassEnd(layout), layout.belt.speed, layout.run.time_limit);
   if (layout.output.vtk_interval > 0.0) {
     seed_snapshots.finish();
