@@ -21,15 +21,20 @@ add_library(seedtwin_soil STATIC
   bed/bed_contact_law.h
   bed/bed_file.cpp
   bed/bed_file.h
+  bed/bed_rebuild.cpp
   bed/bed_state.h
-  bed/pair_histories.h
   bed/clump.cpp
   bed/clump.h
+  bed/external_forces.cpp
   bed/fnv_hash.h
+  bed/integration.cpp
   bed/neighbour_search.cpp
   bed/neighbour_search.h
+  bed/pair_forces.cpp
+  bed/pair_histories.h
   bed/soil_bed.cpp
   bed/soil_bed.h
+  bed/soil_bed_helpers.h
   bed/soil_bed_impl.h
   bed/soil_bed_settings.cpp
   bed/soil_bed_settings.h
