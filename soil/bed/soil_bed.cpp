@@ -1,3 +1,7 @@
+// SoilBed: construction, particles and walls in and out, external bodies registered and
+// read, snapshots (the public API of soil_bed.h). The stages of a step are in
+// bed_rebuild.cpp, pair_forces.cpp, external_forces.cpp and integration.cpp.
+
 #include "soil/bed/soil_bed.h"
 
 #include "soil/bed/fnv_hash.h"
