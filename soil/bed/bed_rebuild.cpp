@@ -305,6 +305,13 @@ void SoilBed::Impl::rebuild() {
   buildHalfNeighbourList(input, grid, threadsFor(spheres.size()), list);
   const std::size_t sphere_count = spheres.size();
   const std::size_t pair_count = list.pairCount();
+  // A bed of single spheres (the sphere workload other DEM codes are compared on): the force
+  // loop then skips the sphere-to-body map and the zero arms.
+  spheres_are_bodies = spheres.size() == bodies.size();
+  for (std::size_t body = 0; spheres_are_bodies && body < bodies.size(); ++body) {
+    spheres_are_bodies =
+        bodies.shape[body] == ParticleShape::Sphere && bodies.first_sphere[body] == body;
+  }
 
   assignPairBlocks();
 
@@ -386,13 +393,13 @@ void SoilBed::Impl::rebuild() {
 }
 
 // The pair blocks of the in-play spheres and the spill slots of the pairs that cross from one
-// block into a later one (soil_bed_impl.h). A block is long enough that most partners of its
+// block into an earlier one (soil_bed_impl.h). A block is long enough that most partners of its
 // spheres lie in it (the spheres are sorted along a Morton curve), short enough that its sums
 // stay in the cache, and there are enough blocks to share among threads.
 void SoilBed::Impl::assignPairBlocks() {
-  constexpr std::size_t kMinBlocks = 16;
+  constexpr std::size_t kMinBlocks = 32;
   constexpr std::size_t kShortestBlock = 256; // spheres
-  constexpr std::size_t kLongestBlock = 4096; // spheres (4096 x 48 bytes of sums)
+  constexpr std::size_t kLongestBlock = 8192; // spheres (8192 x 48 bytes of sums, in L2)
   const std::size_t in_play_count = in_play_spheres.size();
   const std::size_t block_length =
       std::clamp(in_play_count / kMinBlocks, kShortestBlock, kLongestBlock);
@@ -407,11 +414,11 @@ void SoilBed::Impl::assignPairBlocks() {
   spill_offsets.assign(sphere_count + 1, 0);
   const auto forEachCrossingPair = [&](auto&& visit) {
     for (std::size_t block = 0; block + 1 < block_start.size(); ++block) {
-      const std::uint32_t last_sphere = in_play_spheres[block_start[block + 1] - 1];
+      const std::uint32_t first_sphere = in_play_spheres[block_start[block]];
       for (std::uint32_t k = block_start[block]; k < block_start[block + 1]; ++k) {
         const std::uint32_t i = in_play_spheres[k];
         for (std::uint32_t pair = list.offsets[i]; pair < list.offsets[i + 1]; ++pair) {
-          if (list.partners[pair] > last_sphere) {
+          if (list.partners[pair] < first_sphere) {
             visit(pair, list.partners[pair]);
           }
         }

@@ -172,7 +172,7 @@ void buildHalfNeighbourList(const NeighbourInput& input, const CellGrid& grid, i
       const auto i = static_cast<std::uint32_t>(sphere);
       for (int cell : grid.stencilOf(grid.cellOf(input.positions[sphere]), stencil_scratch)) {
         for (std::uint32_t j : grid.spheresIn(cell)) {
-          if (j > i && isNeighbourPair(input, i, j)) {
+          if (j < i && isNeighbourPair(input, i, j)) {
             partners.push_back(j);
           }
         }
@@ -215,9 +215,10 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> listedPairs(const HalfNeigh
   pairs.reserve(list.pairCount());
   for (std::size_t i = 0; i + 1 < list.offsets.size(); ++i) {
     for (std::uint32_t p = list.offsets[i]; p < list.offsets[i + 1]; ++p) {
-      pairs.emplace_back(static_cast<std::uint32_t>(i), list.partners[p]);
+      pairs.emplace_back(list.partners[p], static_cast<std::uint32_t>(i));
     }
   }
+  std::sort(pairs.begin(), pairs.end());
   return pairs;
 }
 

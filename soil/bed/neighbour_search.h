@@ -1,8 +1,9 @@
 #pragma once
 // Neighbour search of the soil bed: a uniform cell grid and a half Verlet list with a skin
-// (LAMMPS GRANULAR style): a pair (i, j), i < j, is listed when the gap between the two
-// spheres is below the skin, and the list stays valid until some sphere has moved more than
-// half the skin since it was built. Periodic directions use the minimum image.
+// (LAMMPS GRANULAR style): a pair of spheres is listed once, under the larger of its two
+// indices, when the gap between the two spheres is below the skin, and the list stays valid
+// until some sphere has moved more than half the skin since it was built. Periodic directions
+// use the minimum image.
 //
 // Plain arrays in, plain arrays out; bruteForceNeighbourPairs is the O(N^2) reference the
 // tests compare with pair for pair.
@@ -96,7 +97,9 @@ private:
 };
 
 // Half list in CSR form: the partners of sphere i are partners[offsets[i] .. offsets[i+1]),
-// all > i and ascending.
+// all < i and ascending. Why below and not above i: a loop over the listing spheres in index
+// order then reads each partner's data after it has read that sphere's own, while it is still
+// in the cache (docs/soil.md, "Partners behind the listing sphere").
 struct HalfNeighbourList {
   std::vector<std::uint32_t> offsets;
   std::vector<std::uint32_t> partners;
@@ -109,10 +112,11 @@ struct HalfNeighbourList {
 void buildHalfNeighbourList(const NeighbourInput& input, const CellGrid& grid, int threads,
                             HalfNeighbourList& list);
 
-// Every pair (i < j) the half list must contain, by testing all N^2 / 2 pairs.
+// Every pair (i < j) the half list must contain, by testing all N^2 / 2 pairs; sorted.
 std::vector<std::pair<std::uint32_t, std::uint32_t>>
 bruteForceNeighbourPairs(const NeighbourInput& input);
 
+// The listed pairs as (smaller, larger) index, sorted: the form of bruteForceNeighbourPairs.
 std::vector<std::pair<std::uint32_t, std::uint32_t>> listedPairs(const HalfNeighbourList& list);
 
 // Whether two spheres are listed (same rule for the grid search and the brute force).

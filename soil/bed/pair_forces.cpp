@@ -136,9 +136,13 @@ std::size_t SoilBed::Impl::collectTouchingPairs(std::uint32_t first_pair, std::u
 // Stage 2: the contact kinematics of the touching pairs (normal, overlap, lever arms, relative
 // velocity at the contact point, R*, m*), as one vector loop. The operations are those of the
 // scalar expressions they replace (Eigen sums left to right), so the results are the same bits.
-SEEDTWIN_VECTOR_CLONES
-void SoilBed::Impl::pairKinematics(std::size_t count, std::uint32_t first_pair,
-                                   PairBatch& batch) const {
+// In a bed of single spheres (kSpheresAreBodies) a sphere's body is in its own slot and its arm
+// is zero: the loop then reads neither (two of the seven arrays it gathers per partner; 7 % of
+// the sphere workload's step, docs/soil.md) and adds the arm as the constant +0.0, the same
+// operations and so the same bits as the general loop.
+template <bool kSpheresAreBodies>
+SEEDTWIN_VECTOR_CLONES void
+SoilBed::Impl::pairKinematics(std::size_t count, std::uint32_t first_pair, PairBatch& batch) const {
   const std::uint32_t* __restrict sphere_bodies = spheres.body.data();
   const std::uint32_t* __restrict owners = list.owners.data();
   const std::uint32_t* __restrict partners = list.partners.data();
@@ -182,7 +186,8 @@ void SoilBed::Impl::pairKinematics(std::size_t count, std::uint32_t first_pair,
   // is in the cache and the prefetches are extra work).
   const std::size_t prefetch_count = spheres.size() > kPrefetchAboveSpheres ? count : 0;
   for (std::size_t c = 0; c < prefetch_count; ++c) {
-    const std::uint32_t body = sphere_bodies[partners[first_pair + listed_index[c]]];
+    const std::uint32_t partner = partners[first_pair + listed_index[c]];
+    const std::uint32_t body = kSpheresAreBodies ? partner : sphere_bodies[partner];
     __builtin_prefetch(&velocities[3 * body]);
     __builtin_prefetch(&spins[3 * body]);
   }
@@ -195,8 +200,8 @@ void SoilBed::Impl::pairKinematics(std::size_t count, std::uint32_t first_pair,
     pair_out[c] = pair;
     sphere_i[c] = i;
     sphere_j[c] = j;
-    const std::uint32_t bi = sphere_bodies[i];
-    const std::uint32_t bj = sphere_bodies[j];
+    const std::uint32_t bi = kSpheresAreBodies ? i : sphere_bodies[i];
+    const std::uint32_t bj = kSpheresAreBodies ? j : sphere_bodies[j];
     body_i[c] = bi;
     body_j[c] = bj;
     const double radius_i = radii[i];
@@ -217,12 +222,12 @@ void SoilBed::Impl::pairKinematics(std::size_t count, std::uint32_t first_pair,
     const double sphere_lever_j_x = reach_j * nx;
     const double sphere_lever_j_y = reach_j * ny;
     const double sphere_lever_j_z = reach_j * nz;
-    const double li_x = arms[3 * i] + sphere_lever_i_x;
-    const double li_y = arms[3 * i + 1] + sphere_lever_i_y;
-    const double li_z = arms[3 * i + 2] + sphere_lever_i_z;
-    const double lj_x = arms[3 * j] + sphere_lever_j_x;
-    const double lj_y = arms[3 * j + 1] + sphere_lever_j_y;
-    const double lj_z = arms[3 * j + 2] + sphere_lever_j_z;
+    const double li_x = (kSpheresAreBodies ? 0.0 : arms[3 * i]) + sphere_lever_i_x;
+    const double li_y = (kSpheresAreBodies ? 0.0 : arms[3 * i + 1]) + sphere_lever_i_y;
+    const double li_z = (kSpheresAreBodies ? 0.0 : arms[3 * i + 2]) + sphere_lever_i_z;
+    const double lj_x = (kSpheresAreBodies ? 0.0 : arms[3 * j]) + sphere_lever_j_x;
+    const double lj_y = (kSpheresAreBodies ? 0.0 : arms[3 * j + 1]) + sphere_lever_j_y;
+    const double lj_z = (kSpheresAreBodies ? 0.0 : arms[3 * j + 2]) + sphere_lever_j_z;
     const double wi_x = spins[3 * bi];
     const double wi_y = spins[3 * bi + 1];
     const double wi_z = spins[3 * bi + 2];
@@ -348,9 +353,9 @@ static void pairTorques(std::size_t count, PairBatch& batch) {
   }
 }
 
-// Stage 4b: the pairs' forces and torques into the per-pair arrays (what sphere j gets) and the
-// sums over each listing sphere's pairs in list order (what sphere i gets), and the overlap
-// health check by the smallest pair index.
+// Stage 4b: what sphere j gets (into the block's sums for j, or, for a partner in an earlier
+// block, at the pair's spill slot) and the sums over each listing sphere's pairs in list order
+// (what sphere i gets), and the overlap health check by the smallest pair index.
 void SoilBed::Impl::storePairResults(std::size_t first, std::size_t last, std::size_t count,
                                      PairBatch& batch, HealthFailure& failure) {
   pairTorques(count, batch);
@@ -370,7 +375,6 @@ void SoilBed::Impl::storePairResults(std::size_t first, std::size_t last, std::s
   std::uint8_t* __restrict touching = pair_touching.data();
   const bool record_forces = options.record_contact_forces;
   const std::uint32_t block_first_sphere = batch.block_first_sphere;
-  const std::uint32_t block_last_sphere = batch.block_last_sphere;
   for (std::size_t c = 0; c < count; ++c) {
     const std::uint32_t pair = pairs[c];
     touching[pair] = 1;
@@ -382,7 +386,7 @@ void SoilBed::Impl::storePairResults(std::size_t first, std::size_t last, std::s
     // The partner's block decides, as in assignPairBlocks; comparing indices at hand instead
     // of reading the pair's spill slot spares a load per touching pair from an array as long
     // as the neighbour list.
-    if (partners[c] <= block_last_sphere) {
+    if (partners[c] >= block_first_sphere) {
       batch.partner_force[partners[c] - block_first_sphere] += force;
       batch.partner_torque[partners[c] - block_first_sphere] += torque_j;
     } else {
@@ -483,7 +487,6 @@ void SoilBed::Impl::pairBlockForces(const SoilCall& soil_call, std::size_t begin
   const std::uint32_t block_first_sphere = in_play_spheres[begin];
   const std::size_t block_span = in_play_spheres[end - 1] - block_first_sphere + 1;
   batch.block_first_sphere = block_first_sphere;
-  batch.block_last_sphere = in_play_spheres[end - 1];
   if (batch.partner_force.size() < block_span) {
     batch.partner_force.resize(block_span);
     batch.partner_torque.resize(block_span);
@@ -510,7 +513,11 @@ void SoilBed::Impl::pairBlockForces(const SoilCall& soil_call, std::size_t begin
     const std::uint32_t first_pair = list.offsets[in_play_spheres[first]];
     const std::uint32_t end_pair = list.offsets[in_play_spheres[last - 1] + 1];
     const std::size_t count = collectTouchingPairs(first_pair, end_pair, batch);
-    pairKinematics(count, first_pair, batch);
+    if (spheres_are_bodies) {
+      pairKinematics<true>(count, first_pair, batch);
+    } else {
+      pairKinematics<false>(count, first_pair, batch);
+    }
     pairLaw(soil_call, count, batch);
     storePairResults(first, last, count, batch, failure);
     first = last;
@@ -526,6 +533,70 @@ void SoilBed::Impl::pairBlockForces(const SoilCall& soil_call, std::size_t begin
   }
 }
 
+std::size_t SoilBed::Impl::firstPairOfBlock(std::size_t block) const {
+  const std::size_t block_count = block_start.size() - 1;
+  return block < block_count ? list.offsets[in_play_spheres[block_start[block]]]
+                             : list.offsets[in_play_spheres.back() + 1];
+}
+
+// Each thread's first pair block (and, last, the block count): contiguous runs, so that a
+// thread finds in its cache the partners its neighbouring blocks share, cut at the block
+// boundaries nearest to the threads' shares of the listed pairs.
+std::vector<std::size_t> SoilBed::Impl::threadFirstBlocks(int thread_count) {
+  const std::size_t block_count = block_start.size() - 1;
+  std::vector<std::size_t> first_block(thread_count + 1, block_count);
+  if (thread_pair_share.size() != static_cast<std::size_t>(thread_count)) {
+    thread_pair_share.assign(thread_count, 1.0 / thread_count);
+  }
+  if (block_count == 0) {
+    return first_block;
+  }
+  const std::size_t first_pair = firstPairOfBlock(0);
+  const double pairs = static_cast<double>(firstPairOfBlock(block_count) - first_pair);
+  double share_before = 0.0;
+  for (int thread = 0; thread < thread_count; ++thread) {
+    const double share = static_cast<double>(first_pair) + pairs * share_before;
+    share_before += thread_pair_share[thread];
+    const std::size_t previous = thread == 0 ? 0 : first_block[thread - 1];
+    std::size_t block = previous;
+    while (block < block_count && static_cast<double>(firstPairOfBlock(block)) < share) {
+      ++block;
+    }
+    if (block > previous && share - static_cast<double>(firstPairOfBlock(block - 1)) <
+                                static_cast<double>(firstPairOfBlock(block)) - share) {
+      --block;
+    }
+    first_block[thread] = thread == 0 ? 0 : block;
+  }
+  return first_block;
+}
+
+// The threads do not go through listed pairs at one rate: on the 2-core machine of 25 Dec 2026
+// the thread holding the later blocks took 6-15 % longer per pair than the other, in either
+// orientation of the list, though every block costs the same on one thread (the cause was not
+// pinned down; docs/soil.md, "Partners behind the listing sphere"). So each thread's share of
+// the pairs follows its measured rate in the last evaluation, halfway each time (a damped
+// step: a block that changes thread may change its cost). Only the speed depends on it; the
+// results do not.
+void SoilBed::Impl::updateThreadShares(const std::vector<std::size_t>& first_block,
+                                       const std::vector<double>& seconds) {
+  const std::size_t thread_count = seconds.size();
+  std::vector<double> rate(thread_count, 0.0); // listed pairs per second
+  double rate_sum = 0.0;
+  for (std::size_t thread = 0; thread < thread_count; ++thread) {
+    const double pairs = static_cast<double>(firstPairOfBlock(first_block[thread + 1]) -
+                                             firstPairOfBlock(first_block[thread]));
+    if (pairs == 0.0 || !(seconds[thread] > 0.0)) {
+      return; // a thread without blocks, or too fast for the clock: keep the shares
+    }
+    rate[thread] = pairs / seconds[thread];
+    rate_sum += rate[thread];
+  }
+  for (std::size_t thread = 0; thread < thread_count; ++thread) {
+    thread_pair_share[thread] = 0.5 * thread_pair_share[thread] + 0.5 * rate[thread] / rate_sum;
+  }
+}
+
 template <class SoilCall, class WallCall>
 void SoilBed::Impl::pairAndWallForces(const SoilCall& soil_call, const WallCall& wall_call) {
   const int thread_count = forceThreads();
@@ -536,36 +607,22 @@ void SoilBed::Impl::pairAndWallForces(const SoilCall& soil_call, const WallCall&
   listed_force.resize(spheres.size());
   listed_torque.resize(spheres.size());
   // A thread takes whole pair blocks; each sum has an order fixed by the blocks
-  // (soil_bed_impl.h), so the thread count never changes a bit of the result.
-  // The threads share the blocks by their listed pairs (the work), not by their spheres.
-  const std::size_t block_count = block_start.size() - 1;
-  const auto firstPairOfBlock = [&](std::size_t block) -> std::size_t {
-    return block < block_count ? list.offsets[in_play_spheres[block_start[block]]]
-                               : list.offsets[in_play_spheres.back() + 1];
-  };
-  std::vector<std::size_t> thread_first_block(thread_count + 1, block_count);
-  if (block_count > 0) {
-    const std::size_t first_pair = firstPairOfBlock(0);
-    const std::size_t pairs = firstPairOfBlock(block_count) - first_pair;
-    for (int thread = 0; thread < thread_count; ++thread) {
-      const std::size_t share = first_pair + pairs * thread / thread_count;
-      std::size_t block = thread == 0 ? 0 : thread_first_block[thread - 1];
-      while (block < block_count && firstPairOfBlock(block) < share) {
-        ++block;
-      }
-      thread_first_block[thread] = thread == 0 ? 0 : block;
-    }
-  }
+  // (soil_bed_impl.h), so neither the thread count nor the blocks' split among the threads
+  // changes a bit of the result.
+  const std::vector<std::size_t> thread_first_block = threadFirstBlocks(thread_count);
+  std::vector<double> thread_seconds(thread_count, 0.0);
 #pragma omp parallel num_threads(thread_count)
   {
     const int thread = omp_get_thread_num();
     HealthFailure& failure = failures[thread];
     PairBatch& batch = pair_batches[thread];
     batch.reserve(kBatchPairs);
+    const auto blocks_start = Clock::now();
     for (std::size_t block = thread_first_block[thread]; block < thread_first_block[thread + 1];
          ++block) {
       pairBlockForces(soil_call, block_start[block], block_start[block + 1], batch, failure);
     }
+    thread_seconds[thread] = secondsSince(blocks_start);
 
     // Walls (the list is short: spheres near a wall).
     ContactKinematics kinematics;
@@ -580,6 +637,7 @@ void SoilBed::Impl::pairAndWallForces(const SoilCall& soil_call, const WallCall&
       gatherBodyForce(moving_bodies[k]);
     }
   }
+  updateThreadShares(thread_first_block, thread_seconds);
   for (const HealthFailure& failure : failures) {
     if (failure.failed && (!health.failed || failure.order < health.order)) {
       health = failure;
@@ -587,28 +645,43 @@ void SoilBed::Impl::pairAndWallForces(const SoilCall& soil_call, const WallCall&
   }
 }
 
-// Per body: gravity plus the pair, wall and member-sphere sums in a fixed order.
-// Bodies not integrated keep the gravity-only force assignRoles gave them.
+// A sphere's force and torque about its own centre: its pair sums, its spill slots and its
+// wall contacts, in that order.
+inline SphereReaction SoilBed::Impl::sphereReaction(std::uint32_t sphere) const {
+  Vec3 sphere_force = listed_force[sphere];
+  Vec3 sphere_torque = listed_torque[sphere];
+  for (std::uint32_t k = spill_offsets[sphere]; k < spill_offsets[sphere + 1]; ++k) {
+    sphere_force -= spill_reaction[k].force;
+    sphere_torque += spill_reaction[k].torque_j;
+  }
+  for (std::uint32_t slot = wall_offsets[sphere]; slot < wall_offsets[sphere + 1]; ++slot) {
+    sphere_force += wall_force[slot];
+    sphere_torque += wall_torque[slot];
+  }
+  return SphereReaction{sphere_force, sphere_torque};
+}
+
+// Per moving body: gravity plus its spheres' reactions in a fixed order, the torque about the
+// body's centre of mass. Every sphere of a moving body is SphereRole::Moving (assignRoles gives
+// a body's role to each of its spheres). Bodies not integrated keep the gravity-only force
+// assignRoles gave them.
 void SoilBed::Impl::gatherBodyForce(std::uint32_t body) {
   Vec3 force = bodies.mass[body] * domain.gravity;
   Vec3 torque = Vec3::Zero();
-  const std::uint32_t first = bodies.first_sphere[body];
-  for (std::uint32_t sphere = first; sphere < first + bodies.sphere_count[body]; ++sphere) {
-    if (spheres.role[sphere] != SphereRole::Moving) {
-      continue;
+  if (spheres_are_bodies) {
+    // The sphere in the body's own slot, at the centre of mass: no arm, no lever torque. The
+    // same bits as the loop below with a zero arm (its lever torque is +-0.0, and the sum
+    // starts at +0.0), without its work: 2.5-4 % of the sphere workload's step.
+    const SphereReaction sphere = sphereReaction(body);
+    force += sphere.force;
+    torque += sphere.torque;
+  } else {
+    const std::uint32_t first = bodies.first_sphere[body];
+    for (std::uint32_t k = first; k < first + bodies.sphere_count[body]; ++k) {
+      const SphereReaction sphere = sphereReaction(k);
+      force += sphere.force;
+      torque += sphere.torque + spheres.arm[k].cross(sphere.force);
     }
-    Vec3 sphere_force = listed_force[sphere];
-    Vec3 sphere_torque = listed_torque[sphere];
-    for (std::uint32_t k = spill_offsets[sphere]; k < spill_offsets[sphere + 1]; ++k) {
-      sphere_force -= spill_reaction[k].force;
-      sphere_torque += spill_reaction[k].torque_j;
-    }
-    for (std::uint32_t slot = wall_offsets[sphere]; slot < wall_offsets[sphere + 1]; ++slot) {
-      sphere_force += wall_force[slot];
-      sphere_torque += wall_torque[slot];
-    }
-    force += sphere_force;
-    torque += sphere_torque + spheres.arm[sphere].cross(sphere_force);
   }
   bodies.force[body] = force;
   bodies.torque[body] = torque;

@@ -28,6 +28,12 @@ struct PairReaction {
   Vec3 torque_j = Vec3::Zero(); // about the centre of sphere j, N m
 };
 
+// What one soil sphere gets from its contacts in a force evaluation.
+struct SphereReaction {
+  Vec3 force;  // N
+  Vec3 torque; // about the sphere's centre, N m
+};
+
 // The soil spheres an external body can touch until its reach is listed again, each with the
 // member spheres that can reach it. Listed from the cell grid with a margin of the Verlet
 // skin, so that it holds while the soil spheres stay within half the skin of the grid's
@@ -98,14 +104,13 @@ struct PairBatch {
   std::vector<double> torque_j_x, torque_j_y, torque_j_z; // about the centre of j, N m
   std::vector<double> overlap_allowance; // m, max_overlap_fraction x the smaller radius
   HertzMindlinBatch law;                 // kinematics in, forces and springs out
-  // The pair block being computed: its first and last sphere (a partner beyond the last lies in
-  // a later block, so its reaction goes to its spill slot) and, per sphere j of the block, at
+  // The pair block being computed: its first sphere (a partner before it lies in an earlier
+  // block, so its reaction goes to its spill slot) and, per sphere j of the block, at
   // j - block_first_sphere, the sums of the reactions of the block's own pairs where j is the
   // partner: the force on i (j gets minus it), N, and the torque about j's centre, N m. A
   // block's worth stays in the thread's cache, where whole-bed arrays went through memory at
   // every step.
   std::uint32_t block_first_sphere = 0;
-  std::uint32_t block_last_sphere = 0;
   std::vector<Vec3> partner_force;
   std::vector<Vec3> partner_torque;
 
@@ -157,6 +162,8 @@ public:
   std::size_t collectTouchingPairs(std::uint32_t first_pair, std::uint32_t end_pair,
                                    PairBatch& batch);
   void listedSeparations(std::uint32_t first_pair, std::uint32_t end_pair, PairBatch& batch) const;
+  // kSpheresAreBodies: every body is one sphere, in the same slot, with no arm.
+  template <bool kSpheresAreBodies>
   void pairKinematics(std::size_t count, std::uint32_t first_pair, PairBatch& batch) const;
   template <class SoilCall>
   void pairLaw(const SoilCall& soil_call, std::size_t count, PairBatch& batch);
@@ -171,6 +178,11 @@ public:
                   HealthFailure& failure);
   // Called in pairAndWallForces' parallel region, after every pair and wall result is stored.
   void gatherBodyForce(std::uint32_t body);
+  std::size_t firstPairOfBlock(std::size_t block) const; // the pair count for the block count
+  std::vector<std::size_t> threadFirstBlocks(int thread_count);
+  void updateThreadShares(const std::vector<std::size_t>& first_block,
+                          const std::vector<double>& seconds);
+  SphereReaction sphereReaction(std::uint32_t sphere) const;
   void externalBodyForces();
   void listExternalReach(ExternalBody& external, const std::vector<Vec3>& member_centres,
                          const std::vector<Vec3>& wrapped_centres);
@@ -196,6 +208,9 @@ public:
   double dt = 0.0;
   double soil_youngs = 0.0;
   bool needs_rolling_inertia = false; // only the type-C rolling dashpot reads I_r
+  // Every body is a single sphere in the sphere slot of its own index, arm zero (set at each
+  // neighbour rebuild; the force loop's fast path for such beds).
+  bool spheres_are_bodies = false;
   PeriodicImage image;
   std::vector<Wall> walls;
   std::size_t domain_walls = 0;
@@ -218,10 +233,13 @@ public:
   // thread count; a thread takes whole blocks. A pair whose partner j lies in the listing
   // sphere's own block adds its reaction to j's block sums (PairBatch::partner_force,
   // partner_torque) as it is computed, in pair order, and at the block's end they are merged
-  // into j's listed sums; a pair whose partner lies in a later block (partners are > i)
+  // into j's listed sums; a pair whose partner lies in an earlier block (partners are < i)
   // stores it at j's spill slot, which gatherBodyForce reads. Either way every sum has an order
   // fixed by the blocks, so the thread count never changes a bit.
   std::vector<std::uint32_t> block_start;
+  // Each thread's share of the listed pairs in the force loop (sums to 1), from the threads'
+  // measured rates (updateThreadShares); it moves where the threads' blocks are cut, no result.
+  std::vector<double> thread_pair_share;
   // Per listed pair: its place in spill_reaction, or kNoSpill when the partner is in the
   // listing sphere's block. The spill slots of a sphere are contiguous, ascending pair order:
   // spill_offsets is their CSR form by partner sphere.

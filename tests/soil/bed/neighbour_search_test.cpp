@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <random>
 
 namespace seedtwin::soil {
@@ -62,12 +64,19 @@ void expectGridEqualsBruteForce(bool periodic, std::uint64_t default_seed) {
     const auto reference = bruteForceNeighbourPairs(input);
     ASSERT_GT(reference.size(), 500u) << "the random bed is too sparse to test anything";
     EXPECT_EQ(listedPairs(list), reference) << "seed " << seed + trial << ", skin " << skin;
-    // The owner of each pair (what the force loop runs over) names the same pairs.
+    // The owner of each pair (what the force loop runs over) names the same pairs, and every
+    // pair is listed under the larger of its indices (the force loop's cache order relies on
+    // it, docs/soil.md), the partners of an owner ascending.
     ASSERT_EQ(list.owners.size(), list.partners.size());
     std::vector<std::pair<std::uint32_t, std::uint32_t>> by_owner;
     for (std::size_t pair = 0; pair < list.partners.size(); ++pair) {
-      by_owner.emplace_back(list.owners[pair], list.partners[pair]);
+      EXPECT_LT(list.partners[pair], list.owners[pair]) << "pair " << pair;
+      if (pair > 0 && list.owners[pair - 1] == list.owners[pair]) {
+        EXPECT_LT(list.partners[pair - 1], list.partners[pair]) << "pair " << pair;
+      }
+      by_owner.emplace_back(list.partners[pair], list.owners[pair]);
     }
+    std::sort(by_owner.begin(), by_owner.end());
     EXPECT_EQ(by_owner, reference) << "seed " << seed + trial << ", skin " << skin;
   }
 }
