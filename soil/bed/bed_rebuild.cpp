@@ -313,6 +313,11 @@ void SoilBed::Impl::rebuild() {
         bodies.shape[body] == ParticleShape::Sphere && bodies.first_sphere[body] == body;
   }
 
+  uniform_radius = spheres.size() > 0 ? spheres.radius[0] : 0.0;
+  for (std::size_t sphere = 1; uniform_radius > 0.0 && sphere < spheres.size(); ++sphere) {
+    uniform_radius = spheres.radius[sphere] == uniform_radius ? uniform_radius : 0.0;
+  }
+
   assignPairBlocks();
 
   // Contact histories survive the rebuild by the stable ids of their spheres.

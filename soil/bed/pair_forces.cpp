@@ -47,13 +47,18 @@ void PairBatch::reserve(std::size_t pairs) {
 // Stage 1a: the separation (minimum image of x_i - x_j), its square and the squared contact
 // range of every listed pair in [first_pair, end_pair), as one vector loop over the pairs
 // (the partners' positions are independent loads, which the processor overlaps).
-SEEDTWIN_VECTOR_CLONES
-void SoilBed::Impl::listedSeparations(std::uint32_t first_pair, std::uint32_t end_pair,
-                                      PairBatch& batch) const {
+// kUniformRadius: every sphere of the bed has the radius uniform_radius (the soil of Table 1,
+// single spheres and clumps of one sphere size, and the sphere workload): the loop then reads
+// no radii; the same operations on the same values, so the same bits.
+template <bool kUniformRadius>
+SEEDTWIN_VECTOR_CLONES void SoilBed::Impl::listedSeparations(std::uint32_t first_pair,
+                                                             std::uint32_t end_pair,
+                                                             PairBatch& batch) const {
   const std::uint32_t* __restrict owners = list.owners.data();
   const std::uint32_t* __restrict partners = list.partners.data();
   const double* __restrict centres = spheres.position.data()->data();
   const double* __restrict radius = spheres.radius.data();
+  const double common_radius = uniform_radius;
   double* __restrict listed_x = batch.listed_x.data();
   double* __restrict listed_y = batch.listed_y.data();
   double* __restrict listed_z = batch.listed_z.data();
@@ -86,7 +91,8 @@ void SoilBed::Impl::listedSeparations(std::uint32_t first_pair, std::uint32_t en
     const double y = offset_y > half_width    ? offset_y - width
                      : offset_y < -half_width ? offset_y + width
                                               : offset_y;
-    const double contact_range = radius[i] + radius[j];
+    const double contact_range =
+        kUniformRadius ? common_radius + common_radius : radius[i] + radius[j];
     listed_x[q] = x;
     listed_y[q] = y;
     listed_z[q] = offset_z;
@@ -101,7 +107,11 @@ void SoilBed::Impl::listedSeparations(std::uint32_t first_pair, std::uint32_t en
 // the number of touching pairs.
 std::size_t SoilBed::Impl::collectTouchingPairs(std::uint32_t first_pair, std::uint32_t end_pair,
                                                 PairBatch& batch) {
-  listedSeparations(first_pair, end_pair, batch);
+  if (uniform_radius > 0.0) {
+    listedSeparations<true>(first_pair, end_pair, batch);
+  } else {
+    listedSeparations<false>(first_pair, end_pair, batch);
+  }
   const double* __restrict listed_squared = batch.listed_squared.data();
   const double* __restrict listed_range_squared = batch.listed_range_squared.data();
   std::uint8_t* __restrict touching = pair_touching.data();
@@ -139,8 +149,9 @@ std::size_t SoilBed::Impl::collectTouchingPairs(std::uint32_t first_pair, std::u
 // In a bed of single spheres (kSpheresAreBodies) a sphere's body is in its own slot and its arm
 // is zero: the loop then reads neither (two of the seven arrays it gathers per partner; 7 % of
 // the sphere workload's step, docs/soil.md) and adds the arm as the constant +0.0, the same
-// operations and so the same bits as the general loop.
-template <bool kSpheresAreBodies>
+// operations and so the same bits as the general loop. kUniformRadius: as in
+// listedSeparations.
+template <bool kSpheresAreBodies, bool kUniformRadius>
 SEEDTWIN_VECTOR_CLONES void
 SoilBed::Impl::pairKinematics(std::size_t count, std::uint32_t first_pair, PairBatch& batch) const {
   const std::uint32_t* __restrict sphere_bodies = spheres.body.data();
@@ -157,6 +168,7 @@ SoilBed::Impl::pairKinematics(std::size_t count, std::uint32_t first_pair, PairB
   const double* __restrict separation_z = batch.listed_z.data();
   const double* __restrict distance_squared = batch.listed_squared.data();
   const double* __restrict radii = spheres.radius.data();
+  const double common_radius = uniform_radius;
   const double* __restrict arms = spheres.arm.data()->data();
   const double* __restrict velocities = bodies.velocity.data()->data();
   const double* __restrict spins = bodies.angular_velocity.data()->data();
@@ -204,8 +216,8 @@ SoilBed::Impl::pairKinematics(std::size_t count, std::uint32_t first_pair, PairB
     const std::uint32_t bj = kSpheresAreBodies ? j : sphere_bodies[j];
     body_i[c] = bi;
     body_j[c] = bj;
-    const double radius_i = radii[i];
-    const double radius_j = radii[j];
+    const double radius_i = kUniformRadius ? common_radius : radii[i];
+    const double radius_j = kUniformRadius ? common_radius : radii[j];
     const double contact_range = radius_i + radius_j;
     const double distance = std::sqrt(distance_squared[q]);
     const double delta = contact_range - distance;
@@ -513,10 +525,15 @@ void SoilBed::Impl::pairBlockForces(const SoilCall& soil_call, std::size_t begin
     const std::uint32_t first_pair = list.offsets[in_play_spheres[first]];
     const std::uint32_t end_pair = list.offsets[in_play_spheres[last - 1] + 1];
     const std::size_t count = collectTouchingPairs(first_pair, end_pair, batch);
-    if (spheres_are_bodies) {
-      pairKinematics<true>(count, first_pair, batch);
+    const bool uniform = uniform_radius > 0.0;
+    if (spheres_are_bodies && uniform) {
+      pairKinematics<true, true>(count, first_pair, batch);
+    } else if (spheres_are_bodies) {
+      pairKinematics<true, false>(count, first_pair, batch);
+    } else if (uniform) {
+      pairKinematics<false, true>(count, first_pair, batch);
     } else {
-      pairKinematics<false>(count, first_pair, batch);
+      pairKinematics<false, false>(count, first_pair, batch);
     }
     pairLaw(soil_call, count, batch);
     storePairResults(first, last, count, batch, failure);

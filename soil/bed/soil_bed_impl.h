@@ -161,9 +161,11 @@ public:
   // `batch`.
   std::size_t collectTouchingPairs(std::uint32_t first_pair, std::uint32_t end_pair,
                                    PairBatch& batch);
+  template <bool kUniformRadius>
   void listedSeparations(std::uint32_t first_pair, std::uint32_t end_pair, PairBatch& batch) const;
   // kSpheresAreBodies: every body is one sphere, in the same slot, with no arm.
-  template <bool kSpheresAreBodies>
+  // kUniformRadius: every sphere has the radius uniform_radius.
+  template <bool kSpheresAreBodies, bool kUniformRadius>
   void pairKinematics(std::size_t count, std::uint32_t first_pair, PairBatch& batch) const;
   template <class SoilCall>
   void pairLaw(const SoilCall& soil_call, std::size_t count, PairBatch& batch);
@@ -211,6 +213,9 @@ public:
   // Every body is a single sphere in the sphere slot of its own index, arm zero (set at each
   // neighbour rebuild; the force loop's fast path for such beds).
   bool spheres_are_bodies = false;
+  // The radius of every sphere of the bed when they all have one (the soil of Table 1 and the
+  // sphere workload), else 0 (set at each neighbour rebuild; the force loop's fast path).
+  double uniform_radius = 0.0;
   PeriodicImage image;
   std::vector<Wall> walls;
   std::size_t domain_walls = 0;
