@@ -550,6 +550,8 @@ void SoilBed::Impl::pairBlockForces(const SoilCall& soil_call, std::size_t begin
   }
 }
 
+// The first listed pair of a pair block, or the end of the list for block == block count.
+// Only for a bed with at least one block (some sphere in play).
 std::size_t SoilBed::Impl::firstPairOfBlock(std::size_t block) const {
   const std::size_t block_count = block_start.size() - 1;
   return block < block_count ? list.offsets[in_play_spheres[block_start[block]]]
@@ -598,6 +600,9 @@ std::vector<std::size_t> SoilBed::Impl::threadFirstBlocks(int thread_count) {
 void SoilBed::Impl::updateThreadShares(const std::vector<std::size_t>& first_block,
                                        const std::vector<double>& seconds) {
   const std::size_t thread_count = seconds.size();
+  if (block_start.size() < 2) {
+    return; // no sphere in play: no pair was computed (and firstPairOfBlock has no end)
+  }
   std::vector<double> rate(thread_count, 0.0); // listed pairs per second
   double rate_sum = 0.0;
   for (std::size_t thread = 0; thread < thread_count; ++thread) {
