@@ -83,9 +83,9 @@ Vector2d ballisticLanding(const machines::SeedRelease& release, double gravity) 
   return release.position.head<2>() + release.velocity.head<2>() * timeToSurface(release, gravity);
 }
 
-// About how long a seed takes from its landing to the end of the rest criterion on the DEM
-// soil (README, twin cost: 0.27 s for SN42 at 0.5 m/s), s. Only the progress line's ETA uses
-// it.
+// How long a seed takes at least from its landing to the end of the rest criterion on the DEM
+// soil, s: 0.3-0.9 s at 0.5 m/s (docs/soil.md, "The twin's cost at 3 diameters"), so an
+// ETA from it errs short. Only the progress line's ETA uses it.
 constexpr double kSettleAllowance = 0.3;
 
 class StripTwin {

@@ -93,7 +93,7 @@ if(SEEDTWIN_BUILD_SLOW_TESTS)
   # The twin's acceptance tests on the EEPA soil bed. The straight-down drop (about 25 s) runs
   # in CI with label `slow`; the fully dynamic comparison bed and the 1-vs-2 thread soil rerun
   # take minutes each, carry label `long`, and run with `ctest --test-dir build -L long` (CI
-  # leaves them out to stay under 20 minutes; README, Status). So does the throwing test on
+  # leaves them out to stay under 20 minutes; README, Set-up). So does the throwing test on
   # both planes (five drops each on the rig's relief; 44 min on 2 shared cores), the
   # strip-width trend per variety (about an hour each on
   # 2 cores), the seed shape's direction on the grains (100 paired throws, about 2 hours) and
