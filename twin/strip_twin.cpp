@@ -484,6 +484,7 @@ private:
         markImpact(*seed, world_.state(seed->handle));
     }
     statistics_.active_particles_max = std::max(statistics_.active_particles_max, active);
+    statistics_.soil_particle_steps += static_cast<long long>(active);
     if (active > 0)
       ++statistics_.soil_steps;
     last_active_ = active;

@@ -83,6 +83,10 @@ struct StripRunStatistics {
   double simulated_time = 0.0;
   double dem_time_step = 0.0;
   std::size_t active_particles_max = 0;
+  // The DEM's work: the soil bodies integrated, summed over the soil steps (a grain-step is
+  // one soil body advanced by one step). Divided by the wall time it is the rate the soil
+  // loop reaches inside the twin, comparable with bench/soil_bed's particle-steps/s.
+  long long soil_particle_steps = 0;
   std::size_t windows_built = 0;
   double wall_seconds = 0.0;
 };

@@ -8,7 +8,7 @@
 // width. Without GCC on x86-64 it is empty (one baseline build). The AVX-512 clone gained 5-6 %
 // on the sphere workload on an AMD EPYC with AVX-512 (docs/soil.md, 18 Dec 2026); on the
 // earlier, AVX2-only development machine it could not be chosen.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) &&                             \
     !defined(SEEDTWIN_NO_VECTOR_CLONES)
 #define SEEDTWIN_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #else

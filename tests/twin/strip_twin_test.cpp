@@ -22,8 +22,23 @@ TEST(StripTwin, SeedThrownStraightDownBarelyBouncesOrRolls) {
   EXPECT_NEAR(seed.impact_speed, std::sqrt(2.0 * 9.81 * 0.15), 0.1) << "free fall of 150 mm";
   EXPECT_LT(seed.bounce, 3e-3) << "bounce " << seed.bounce * 1e3 << " mm";
   EXPECT_LT(seed.roll, 15e-3) << "roll " << seed.roll * 1e3 << " mm";
-  std::printf("SN42 dropped from 150 mm: bounce %.2f mm, roll %.2f mm, %.1f s wall\n",
-              seed.bounce * 1e3, seed.roll * 1e3, result.statistics.wall_seconds);
+  // The cost figure of every run (summary.json, soil_particle_steps): the grains integrated,
+  // summed over the soil steps. Each soil step integrates at least one grain and at most the
+  // run's maximum; a seed resting in its crater keeps its region, so the sum stays near the
+  // maximum region times the soil steps (the region fills within a few steps of the seed's
+  // arrival at the soil).
+  const StripRunStatistics& statistics = result.statistics;
+  ASSERT_GT(statistics.soil_steps, 0);
+  const double region_filled = static_cast<double>(statistics.soil_particle_steps) /
+                               (static_cast<double>(statistics.soil_steps) *
+                                static_cast<double>(statistics.active_particles_max));
+  EXPECT_GE(statistics.soil_particle_steps, statistics.soil_steps);
+  EXPECT_LE(region_filled, 1.0);
+  EXPECT_GT(region_filled, 0.5);
+  std::printf("SN42 dropped from 150 mm: bounce %.2f mm, roll %.2f mm, %.1f s wall, %lld soil "
+              "steps, %.3g soil particle-steps (%.2f of the largest region on every step)\n",
+              seed.bounce * 1e3, seed.roll * 1e3, statistics.wall_seconds, statistics.soil_steps,
+              static_cast<double>(statistics.soil_particle_steps), region_filled);
 }
 
 TEST(StripTwin, TheTraysReliefIsTheSoilRoughnessEffectOfItsAmplitudeToTheBit) {

@@ -25,9 +25,8 @@ namespace {
 
 ThrowingRun throwSN42(double inclination_deg) {
   const StripExperiment experiment = loadStripExperiment(
-      "configs/throwing_test.yaml",
-      {fmt::format("throwing.inclination_deg={}", inclination_deg), "throwing.height_mm=100",
-       "run.time_limit_s=2"});
+      "configs/throwing_test.yaml", {fmt::format("throwing.inclination_deg={}", inclination_deg),
+                                     "throwing.height_mm=100", "run.time_limit_s=2"});
   return runThrowingTest(experiment.layout.bound.settings, experiment.species(),
                          testing::testPatches(), {.threads = 2, .seed = 11, .progress = {}});
 }
