@@ -117,7 +117,7 @@ std::string summaryJson(const StripSummary& summary, const std::string& variety)
       "  \"simulated_time_s\": {},\n"
       "  \"soil_windows\": {},\n"
       "  \"active_particles_max\": {},\n"
-      "  \"soil_particle_steps\": {},\n"
+      "  \"soil_sphere_steps\": {},\n"
       "  \"peak_rss_mb\": {}\n"
       "}}\n",
       variety, summary.seeds, summary.settled, jsonNumber(summary.belt_speed),
@@ -132,7 +132,7 @@ std::string summaryJson(const StripSummary& summary, const std::string& variety)
       jsonNumber(spacing.precision_sd_over_reference), jsonNumber(statistics.wall_seconds),
       statistics.steps, statistics.soil_steps, jsonNumber(statistics.dem_time_step),
       jsonNumber(statistics.simulated_time), statistics.windows_built,
-      statistics.active_particles_max, statistics.soil_particle_steps,
+      statistics.active_particles_max, statistics.soil_sphere_steps,
       jsonNumber(summary.peak_rss_mb));
 }
 

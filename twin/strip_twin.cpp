@@ -474,17 +474,19 @@ private:
     }
     stepWindows(on_soil);
     std::size_t active = 0;
+    std::size_t active_spheres = 0;
     for (TrackedSeed* seed : on_soil) {
       const soil::SoilBed& bed = *seed->window->bed;
       const soil::ExternalBodyReport report = bed.externalBodyReport(seed->bed_body);
       seed->soil_force = report.last.force;
       seed->soil_torque = report.last.torque;
       active += bed.activeParticleCount();
+      active_spheres += bed.activeSphereCount();
       if (!seed->outcome.impacted && report.contacts > 0)
         markImpact(*seed, world_.state(seed->handle));
     }
     statistics_.active_particles_max = std::max(statistics_.active_particles_max, active);
-    statistics_.soil_particle_steps += static_cast<long long>(active);
+    statistics_.soil_sphere_steps += static_cast<long long>(active_spheres);
     if (active > 0)
       ++statistics_.soil_steps;
     last_active_ = active;

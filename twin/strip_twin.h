@@ -83,10 +83,12 @@ struct StripRunStatistics {
   double simulated_time = 0.0;
   double dem_time_step = 0.0;
   std::size_t active_particles_max = 0;
-  // The DEM's work: the soil bodies integrated, summed over the soil steps (a grain-step is
-  // one soil body advanced by one step). Divided by the wall time it is the rate the soil
-  // loop reaches inside the twin, comparable with bench/soil_bed's particle-steps/s.
-  long long soil_particle_steps = 0;
+  // The DEM's work: the soil spheres integrated (each sphere of a clump counts, as in
+  // bench/soil_bed's particle-steps), summed over the soil steps. Divided by the wall time it
+  // is the rate the soil loop reaches inside the twin, to set beside the benchmark's
+  // particle-steps per second (the twin's soil has as many 3-sphere clumps as single spheres,
+  // about 2 spheres per body, and also steps a held boundary shell it does not count here).
+  long long soil_sphere_steps = 0;
   std::size_t windows_built = 0;
   double wall_seconds = 0.0;
 };

@@ -138,6 +138,7 @@ void SoilBed::Impl::assignRoles() {
   }
   const double shell = 2.0 * max_radius + settings.verlet_skin + member_span;
   active_bodies = 0;
+  active_spheres = 0;
   moving_bodies.clear();
   in_play_spheres.clear();
   for (std::size_t body = 0; body < bodies.size(); ++body) {
@@ -183,6 +184,7 @@ void SoilBed::Impl::assignRoles() {
     }
     bodies.integrated[body] = integrated ? 1 : 0;
     active_bodies += integrated ? 1 : 0;
+    active_spheres += integrated ? static_cast<std::size_t>(bodies.sphere_count[body]) : 0;
     const SphereRole role =
         !in_play ? SphereRole::Excluded : (integrated ? SphereRole::Moving : SphereRole::Boundary);
     for (int k = 0; k < bodies.sphere_count[body]; ++k) {

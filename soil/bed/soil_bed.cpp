@@ -414,6 +414,10 @@ std::size_t SoilBed::activeParticleCount() const {
   return impl_->active_bodies;
 }
 
+std::size_t SoilBed::activeSphereCount() const {
+  return impl_->active_spheres;
+}
+
 std::vector<IntegratedSphere> SoilBed::integratedSpheres() const {
   const BodyArrays& b = impl_->bodies;
   const SphereArrays& s = impl_->spheres;

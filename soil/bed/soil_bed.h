@@ -219,6 +219,8 @@ public:
   // bed is integrated, the default). With no external body nothing moves.
   void setActiveRegion(double distance);
   std::size_t activeParticleCount() const; // bodies integrated at the last step
+  // Their spheres: each sphere of a clump counts, as the particles of bench/soil_bed do.
+  std::size_t activeSphereCount() const;
   // The spheres of those bodies (every body when the active region is off), by body slot.
   std::vector<IntegratedSphere> integratedSpheres() const;
 

@@ -271,6 +271,7 @@ public:
   std::vector<ExternalBody> externals;
   double active_distance = 0.0; // m, <= 0: the whole bed is integrated
   std::size_t active_bodies = 0;
+  std::size_t active_spheres = 0; // the spheres of the integrated bodies
   // Set by assignRoles, ascending slots: the per-step loops run over these only, so a mostly
   // frozen bed (active region) costs in proportion to the soil in play.
   std::vector<std::uint32_t> moving_bodies;   // integrated bodies

@@ -33,7 +33,7 @@ TEST(StripTwinOnBareBelt, SeedsLieOnTheirRowLine) {
       EXPECT_EQ(strip.settled, strip.seeds) << variety << " at " << speed;
       EXPECT_GE(strip.seeds, 10);
       EXPECT_LT(strip.lateral.standard_deviation, 1e-3) << variety << " at " << speed << " m/s";
-      EXPECT_EQ(strip.statistics.soil_particle_steps, 0) << "no soil on the bare belt";
+      EXPECT_EQ(strip.statistics.soil_sphere_steps, 0) << "no soil on the bare belt";
     }
   }
 }

@@ -22,23 +22,23 @@ TEST(StripTwin, SeedThrownStraightDownBarelyBouncesOrRolls) {
   EXPECT_NEAR(seed.impact_speed, std::sqrt(2.0 * 9.81 * 0.15), 0.1) << "free fall of 150 mm";
   EXPECT_LT(seed.bounce, 3e-3) << "bounce " << seed.bounce * 1e3 << " mm";
   EXPECT_LT(seed.roll, 15e-3) << "roll " << seed.roll * 1e3 << " mm";
-  // The cost figure of every run (summary.json, soil_particle_steps): the grains integrated,
-  // summed over the soil steps. Each soil step integrates at least one grain and at most the
-  // run's maximum; a seed resting in its crater keeps its region, so the sum stays near the
-  // maximum region times the soil steps (the region fills within a few steps of the seed's
-  // arrival at the soil).
+  // The cost figure of every run (summary.json, soil_sphere_steps): the soil spheres
+  // integrated, summed over the soil steps. A seed resting in its crater keeps its region (it
+  // fills within a few steps of the seed's arrival at the soil), so the sum is close to the
+  // largest region's bodies times the soil steps times the spheres per body: the Table-1 soil
+  // pours as many 3-sphere clumps as single spheres (soil.clump_fraction 0.5), 2 per body on
+  // average, and a region of some 4 000 bodies holds that share within a few per cent.
   const StripRunStatistics& statistics = result.statistics;
   ASSERT_GT(statistics.soil_steps, 0);
-  const double region_filled = static_cast<double>(statistics.soil_particle_steps) /
-                               (static_cast<double>(statistics.soil_steps) *
-                                static_cast<double>(statistics.active_particles_max));
-  EXPECT_GE(statistics.soil_particle_steps, statistics.soil_steps);
-  EXPECT_LE(region_filled, 1.0);
-  EXPECT_GT(region_filled, 0.5);
-  std::printf("SN42 dropped from 150 mm: bounce %.2f mm, roll %.2f mm, %.1f s wall, %lld soil "
-              "steps, %.3g soil particle-steps (%.2f of the largest region on every step)\n",
-              seed.bounce * 1e3, seed.roll * 1e3, statistics.wall_seconds, statistics.soil_steps,
-              static_cast<double>(statistics.soil_particle_steps), region_filled);
+  const double spheres_per_region_body = static_cast<double>(statistics.soil_sphere_steps) /
+                                         (static_cast<double>(statistics.soil_steps) *
+                                          static_cast<double>(statistics.active_particles_max));
+  EXPECT_NEAR(spheres_per_region_body, 2.0, 0.15);
+  std::printf(
+      "SN42 dropped from 150 mm: bounce %.2f mm, roll %.2f mm, %.1f s wall, %lld soil "
+      "steps, %.3g soil sphere-steps (%.3f spheres per body of the largest region per step)\n",
+      seed.bounce * 1e3, seed.roll * 1e3, statistics.wall_seconds, statistics.soil_steps,
+      static_cast<double>(statistics.soil_sphere_steps), spheres_per_region_body);
 }
 
 TEST(StripTwin, TheTraysReliefIsTheSoilRoughnessEffectOfItsAmplitudeToTheBit) {

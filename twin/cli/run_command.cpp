@@ -110,17 +110,17 @@ int runStrip(const RunOptions& options, CommandContext& context) {
       "{} seeds ({} at rest): relative width {:.2f} mm, lateral SD {:.2f} mm, {:.1f} % off the "
       "row line (> {:.1f} mm)\n"
       "{:.1f} s wall, {:.2f} s per seed, {} steps ({} with the soil), up to {} active soil "
-      "particles, {:.3g} soil particle-steps ({:.3g} per seed, {:.1f} M per second of wall), "
+      "particles, {:.3g} soil sphere-steps ({:.3g} per seed, {:.1f} M per second of wall), "
       "peak memory {:.0f} MB\n"
       "results in {}/\n",
       summary.seeds, summary.settled, summary.lateral.relative_width * 1e3,
       summary.lateral.standard_deviation * 1e3, summary.lateral.deviating_fraction * 100.0,
       summary.deviating_threshold * 1e3, statistics.wall_seconds, statistics.wall_seconds / seeds,
       statistics.steps, statistics.soil_steps, statistics.active_particles_max,
-      static_cast<double>(statistics.soil_particle_steps),
-      static_cast<double>(statistics.soil_particle_steps) / seeds,
-      static_cast<double>(statistics.soil_particle_steps) /
-          std::max(statistics.wall_seconds, 1e-9) / 1e6,
+      static_cast<double>(statistics.soil_sphere_steps),
+      static_cast<double>(statistics.soil_sphere_steps) / seeds,
+      static_cast<double>(statistics.soil_sphere_steps) / std::max(statistics.wall_seconds, 1e-9) /
+          1e6,
       summary.peak_rss_mb, options.out);
   if (summary.settled < summary.seeds)
     context.logger->warn("{} seed(s) did not come to rest within run.time_limit_s = {} s",

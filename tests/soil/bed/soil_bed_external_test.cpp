@@ -286,6 +286,8 @@ TEST(SoilBedExternal, IntegratedSpheresAreTheMovingOnesWithRigidBodyVelocities) 
   EXPECT_EQ(bodies.size(), bed.activeParticleCount());
   EXPECT_EQ(bed.activeParticleCount(), 2u) << "the first sphere and the clump; the rest is held";
   EXPECT_EQ(clump_spheres, 3u) << "the clump under the body is integrated, all three spheres";
+  EXPECT_EQ(spheres.size(), bed.activeSphereCount());
+  EXPECT_EQ(bed.activeSphereCount(), 4u) << "the first sphere and the clump's three";
 }
 
 // A clump at the edge of the active region (its near sphere inside, its far sphere a member
