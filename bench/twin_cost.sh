@@ -48,9 +48,9 @@ if [ "$skip_default" = false ]; then
        "$per_seed s per seed ($(verdict "$per_seed < 10") the 10 s target)," \
        "peak memory $(printf %.0f "$rss") MB ($(verdict "$rss < 2048") the 2 GB target)," \
        "up to $(summary active_particles_max "$work/default") active soil particles"
-  # Where the time goes: the grain-steps the DEM integrated, per seed and per second of wall.
-  grain_steps=$(summary soil_sphere_steps "$work/default")
-  echo "  soil sphere-steps: $(awk "BEGIN { printf \"%.3g in all, %.3g per seed, %.1f M per second of wall\", $grain_steps, $grain_steps / $seeds, $grain_steps / $wall / 1e6 }")"
+  # Where the time goes: the soil sphere-steps the DEM integrated, per seed and per second of wall.
+  sphere_steps=$(summary soil_sphere_steps "$work/default")
+  echo "  soil sphere-steps: $(awk "BEGIN { printf \"%.3g in all, %.3g per seed, %.1f M per second of wall\", $sphere_steps, $sphere_steps / $seeds, $sphere_steps / $wall / 1e6 }")"
 fi
 
 # One row, the first seeds of the pass; the same seeds land on the same soil whatever the
@@ -70,7 +70,7 @@ echo "time per seed against seed count (500 mm tray):"
 for count in 1 2 4; do
   run "count$count" "${few[@]}" --set seeds.max_count=$count
   wall=$(summary wall_s "$work/count$count")
-  grain_steps=$(summary soil_sphere_steps "$work/count$count")
+  sphere_steps=$(summary soil_sphere_steps "$work/count$count")
   echo "  $count seeds: $(printf %.1f "$wall") s wall, $(awk "BEGIN { printf \"%.1f\", $wall / $count }") s per seed," \
-       "$(awk "BEGIN { printf \"%.3g\", $grain_steps / $count }") soil sphere-steps per seed"
+       "$(awk "BEGIN { printf \"%.3g\", $sphere_steps / $count }") soil sphere-steps per seed"
 done

@@ -87,7 +87,8 @@ struct StripRunStatistics {
   // bench/soil_bed's particle-steps), summed over the soil steps. Divided by the wall time it
   // is the rate the soil loop reaches inside the twin, to set beside the benchmark's
   // particle-steps per second (the twin's soil has as many 3-sphere clumps as single spheres,
-  // about 2 spheres per body, and also steps a held boundary shell it does not count here).
+  // about 2 spheres per body; the held boundary shell, which the pair loop also reads, is not
+  // integrated and not counted).
   long long soil_sphere_steps = 0;
   std::size_t windows_built = 0;
   double wall_seconds = 0.0;

@@ -27,7 +27,8 @@ TEST(StripTwin, SeedThrownStraightDownBarelyBouncesOrRolls) {
   // fills within a few steps of the seed's arrival at the soil), so the sum is close to the
   // largest region's bodies times the soil steps times the spheres per body: the Table-1 soil
   // pours as many 3-sphere clumps as single spheres (soil.clump_fraction 0.5), 2 per body on
-  // average, and a region of some 4 000 bodies holds that share within a few per cent.
+  // average, and this drop's region (its whole 2 x 2-patch window, some 4 700 bodies) holds
+  // that share within a few per cent.
   const StripRunStatistics& statistics = result.statistics;
   ASSERT_GT(statistics.soil_steps, 0);
   const double spheres_per_region_body = static_cast<double>(statistics.soil_sphere_steps) /
